@@ -1,0 +1,1 @@
+"""The ``taskc`` command line: typer commands, the only place that prints or exits."""

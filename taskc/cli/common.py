@@ -1,0 +1,38 @@
+"""Shared helpers of the CLI commands: error reporting and exit codes."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable
+from functools import wraps
+from typing import ParamSpec, TypeVar
+
+import typer
+
+from taskc.errors import ConfigError, TaskcError
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+
+def report(error: TaskcError) -> None:
+    """Print an error the way users read it: one line per diagnostic, on stderr."""
+    if isinstance(error, ConfigError):
+        for d in error.diagnostics:
+            print(str(d), file=sys.stderr)
+    else:
+        print(f"error: {error}", file=sys.stderr)
+
+
+def guarded(func: Callable[P, R]) -> Callable[P, R]:
+    """Wrap a command so a ``TaskcError`` prints cleanly and exits with its code."""
+
+    @wraps(func)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+        try:
+            return func(*args, **kwargs)
+        except TaskcError as error:
+            report(error)
+            raise typer.Exit(error.exit_code) from None
+
+    return wrapper
