@@ -1,0 +1,36 @@
+# Franka Emika Panda with its hand; names follow panda_moveit_config.
+name: panda
+description: Franka Emika Panda, 7-DoF arm with a parallel-jaw hand (example-robot-data)
+urdf: {package: example-robot-data, path: robots/panda_description/urdf/panda.urdf}
+srdf: {package: example-robot-data, path: robots/panda_description/srdf/panda.srdf}
+groups:
+  panda_arm: {chain: {base: panda_link0, tip: panda_link8}}
+  hand: {joints: [panda_finger_joint1]}   # panda_finger_joint2 mimics it
+  panda_arm_hand: {subgroups: [panda_arm, hand]}
+end_effectors:
+  hand: {group: hand, parent_link: panda_link8, parent_group: panda_arm}
+named_states:
+  panda_arm:
+    ready: {panda_joint1: 0.0, panda_joint2: -0.785, panda_joint3: 0.0, panda_joint4: -2.356,
+            panda_joint5: 0.0, panda_joint6: 1.571, panda_joint7: 0.785}
+    # panda_moveit_config's 'extended' has panda_joint4 = 0, outside the URDF's upper
+    # limit (-0.0698); here it is clamped to the limit.
+    extended: {panda_joint1: 0.0, panda_joint2: 0.0, panda_joint3: 0.0, panda_joint4: -0.0698,
+               panda_joint5: 0.0, panda_joint6: 1.571, panda_joint7: 0.785}
+    transport: {panda_joint1: 0.0, panda_joint2: -0.5599, panda_joint3: 0.0, panda_joint4: -2.97,
+                panda_joint5: 0.0, panda_joint6: 0.0, panda_joint7: 0.785}
+  hand:
+    open: {panda_finger_joint1: 0.035}
+    close: {panda_finger_joint1: 0.0}
+tool_frames:
+  # The hand's tool centre point, as panda_hand_tcp but fixed to the arm's flange.
+  tcp: {parent: panda_link8, xyz: [0.0, 0.0, 0.1034], rpy: [0.0, 0.0, -0.785398163]}
+acceleration_limits:   # Franka datasheet, rad/s²; fingers m/s²
+  panda_joint1: 15.0
+  panda_joint2: 7.5
+  panda_joint3: 10.0
+  panda_joint4: 12.5
+  panda_joint5: 15.0
+  panda_joint6: 20.0
+  panda_joint7: 20.0
+  panda_finger_joint1: 1.0

@@ -1,0 +1,74 @@
+"""Where robot files live: bundled configs, installed data packages, ``package://`` URIs."""
+
+from __future__ import annotations
+
+import sysconfig
+from functools import cache
+from pathlib import Path
+
+#: Data packages a config may name in ``{package: ..., path: ...}``, and where they live
+#: relative to the cmeel ``share`` folder.
+KNOWN_PACKAGES = ("example-robot-data",)
+
+
+@cache
+def share_dir() -> Path:
+    """The cmeel ``share`` folder that holds ``example-robot-data`` (no import needed)."""
+    for key in ("purelib", "platlib"):
+        candidate = Path(sysconfig.get_paths()[key]) / "cmeel.prefix" / "share"
+        if (candidate / "example-robot-data").is_dir():
+            return candidate
+    return Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share"
+
+
+def package_dir(package: str) -> Path:
+    """The data folder of an installed package named in a config."""
+    return share_dir() / package
+
+
+def bundled_dir() -> Path:
+    """The folder of the bundled robot configs (``robots/`` next to the ``taskc`` package)."""
+    return Path(__file__).resolve().parents[2] / "robots"
+
+
+def resolve_uri(uri: str, base_dir: Path, package_dirs: list[str]) -> Path | None:
+    """Resolve a URDF mesh filename (``package://``, ``file://`` or relative) to a file.
+
+    Returns None when the URI is malformed or names no file.
+    """
+    if uri.startswith("package://"):
+        rest = uri[len("package://") :]
+        if "/" not in rest or rest.startswith("/"):
+            return None
+        for folder in package_dirs:
+            candidate = Path(folder) / rest
+            if candidate.is_file():
+                return candidate
+        return None
+    if "://" in uri and not uri.startswith("file://"):
+        return None
+    raw = uri[len("file://") :] if uri.startswith("file://") else uri
+    if not raw:
+        return None
+    candidate = Path(raw) if Path(raw).is_absolute() else base_dir / raw
+    return candidate if candidate.is_file() else None
+
+
+def uri_problem(uri: str, base_dir: Path, package_dirs: list[str]) -> str | None:
+    """Why a URDF mesh filename cannot be used, or None when it names a file."""
+    if resolve_uri(uri, base_dir, package_dirs) is not None:
+        return None
+    scheme, sep, rest = uri.partition("://")
+    malformed = (
+        not uri
+        or (not sep and ":" in uri.split("/", 1)[0])  # 'package:/x', 'package:x'
+        or (sep and scheme not in ("package", "file"))
+        or (scheme == "package" and sep and ("/" not in rest or rest.startswith("/")))
+    )
+    if malformed:
+        return (
+            f"malformed mesh path '{uri}'; write 'package://PACKAGE/PATH' (e.g. "
+            "'package://example-robot-data/robots/...') or a path relative to the URDF"
+        )
+    where = ", ".join(package_dirs) if scheme == "package" else str(base_dir)
+    return f"mesh file not found: '{uri}' (looked in {where}); fix the path"

@@ -1,0 +1,152 @@
+"""Reading a robot config's sources: the YAML (validated), the URDF, the SRDF, the model."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pinocchio as pin
+import yaml
+from pydantic import BaseModel, ValidationError
+
+from taskc.errors import closest, unknown_name
+from taskc.robot import resources
+from taskc.robot.config import PackageFile, RobotConfig
+from taskc.robot.diagnostics import Reporter
+from taskc.robot.urdf import SrdfInfo, UrdfInfo, read_srdf, read_urdf
+from taskc.robot.yamlmarks import YamlPath, load_marked_file
+
+
+def parse_config(report: Reporter) -> RobotConfig:
+    """Parse and validate the config file; sets ``report.doc`` for located errors."""
+    path = report.path
+    try:
+        report.doc = load_marked_file(path)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line, col = (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
+        problem = getattr(exc, "problem", None) or str(exc)
+        report.fail(path, f"invalid YAML: {problem}", line, col)
+    except (OSError, UnicodeDecodeError) as exc:
+        report.fail(path, f"cannot read the robot config: {exc}")
+    if not isinstance(report.doc.data, dict):
+        report.error((), "a robot config must be a mapping (name, urdf, groups, ...)")
+        report.raise_if_any()
+    try:
+        return RobotConfig.model_validate(report.doc.data)
+    except ValidationError as exc:
+        for err in exc.errors():
+            loc = tuple(p for p in err["loc"] if not _is_union_tag(p))
+            message = str(err["msg"]).removeprefix("Value error, ")
+            if err["type"] == "extra_forbidden":
+                message = "unknown key; " + _valid_keys(loc)
+            elif err["type"] == "missing":
+                message = f"missing required key '{loc[-1]}'"
+                loc = loc[:-1]
+            report.error(loc, message)
+        report.raise_if_any()
+        raise AssertionError("unreachable") from None  # pragma: no cover
+
+
+def resolve_file(
+    report: Reporter, ref: str | PackageFile | None, at: YamlPath, kind: str
+) -> Path | None:
+    """The file a config names (relative to the config, or in a data package)."""
+    if ref is None:
+        return None
+    if isinstance(ref, PackageFile):
+        if ref.package not in resources.KNOWN_PACKAGES:
+            report.error(
+                (*at, "package"),
+                unknown_name("package", ref.package, resources.KNOWN_PACKAGES)
+                + "; or give a path relative to the config file",
+            )
+            return None
+        root = resources.package_dir(ref.package)
+        candidate = root / ref.path
+        where = f"in package '{ref.package}' ({root})"
+        at = (*at, "path")
+    else:
+        candidate = (report.path.parent / ref).resolve()
+        where = f"relative to {report.path.parent}"
+    if not candidate.is_file():
+        report.error(at, f"{kind} file not found: {candidate}; fix the path ({where})")
+        return None
+    return candidate
+
+
+def load_urdf_info(report: Reporter, urdf_path: Path, package_dirs: list[str]) -> UrdfInfo:
+    """Read the URDF's structure and check that every mesh path resolves."""
+    try:
+        info = read_urdf(urdf_path)
+    except (OSError, UnicodeDecodeError) as exc:
+        report.fail(urdf_path, f"cannot read the URDF: {exc}")
+    except ET.ParseError as exc:
+        line, col = exc.position
+        report.fail(urdf_path, f"invalid URDF XML: {exc}", line, col + 1)
+    for mesh in info.meshes:
+        problem = resources.uri_problem(mesh.filename, urdf_path.parent, package_dirs)
+        if problem is not None:
+            report.file_error(urdf_path, problem, mesh.line, mesh.column, f"link '{mesh.link}'")
+    report.raise_if_any()
+    return info
+
+
+def load_srdf_info(report: Reporter, srdf_path: Path | None) -> SrdfInfo:
+    """Read the SRDF's disabled pairs and passive joints (nothing when there is none)."""
+    if srdf_path is None:
+        return SrdfInfo((), ())
+    try:
+        return read_srdf(srdf_path)
+    except (OSError, UnicodeDecodeError) as exc:
+        report.fail(srdf_path, f"cannot read the SRDF: {exc}")
+    except ET.ParseError as exc:
+        line, col = exc.position
+        report.fail(srdf_path, f"invalid SRDF XML: {exc}", line, col + 1)
+
+
+def build_model(report: Reporter, urdf_path: Path) -> pin.Model:
+    """The Pinocchio model of the URDF, mimic joints following their primary (fixed base)."""
+    try:
+        model = pin.buildModelFromUrdf(str(urdf_path), mimic=True)
+    except (RuntimeError, ValueError) as exc:
+        report.fail(urdf_path, f"pinocchio cannot read the URDF: {exc}")
+    odd = [
+        model.names[j] for j in range(1, model.njoints) if model.joints[j].nq != model.joints[j].nv
+    ]
+    if odd:
+        report.error(
+            ("urdf",),
+            f"joints with nq != nv are not supported: {', '.join(odd)}; "
+            "give continuous joints limits (type revolute)",
+        )
+        report.raise_if_any()
+    return model
+
+
+def _valid_keys(loc: YamlPath) -> str:
+    """Where ``loc`` is an unknown key: the closest allowed key, else all of them."""
+    schema: type[BaseModel] = RobotConfig
+    for part in loc[:-1]:
+        field = schema.model_fields.get(str(part))
+        if field is None:
+            continue  # a user-chosen name (group, end effector, ...)
+        for arg in reversed(_flatten(field.annotation)):
+            if isinstance(arg, type) and issubclass(arg, BaseModel):
+                schema = arg
+                break
+    keys = list(schema.model_fields)
+    guess = closest(str(loc[-1]), keys) if loc else None
+    return f"did you mean '{guess}'?" if guess else "valid keys: " + ", ".join(keys)
+
+
+def _flatten(annotation: object) -> list[object]:
+    args = getattr(annotation, "__args__", None)
+    if not args:
+        return [annotation]
+    return [leaf for arg in args for leaf in _flatten(arg)]
+
+
+def _is_union_tag(part: object) -> bool:
+    """Pydantic's union-member entries in an error location (not YAML keys)."""
+    return part in ("str", "PackageFile") or (isinstance(part, str) and part.startswith("tuple["))

@@ -1,0 +1,292 @@
+"""The shared collision world: robot plus object geometry in one pinocchio GeometryModel."""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from taskc.scene.acm import AllowedCollisionMatrix
+from taskc.scene.objects import AttachedObject, CollisionObject
+from taskc.scene.shapes import Shape, coal_geometry
+
+BoolMatrix = NDArray[np.bool_]
+BoolArray = NDArray[np.bool_]
+FloatMatrix = NDArray[np.float64]
+GeometryKey = tuple[tuple[str, Shape], ...]
+"""The geometry set a world is built for: ``(object name, shape)`` sorted by name."""
+
+
+class RobotLike(Protocol):
+    """What the scene needs of a robot (``taskc.robot.RobotModel`` provides it)."""
+
+    @property
+    def model(self) -> Any:
+        """The kinematic ``pinocchio.Model``."""
+
+    @property
+    def collision_model(self) -> Any:
+        """The ``pinocchio.GeometryModel`` with the self-collision pairs to check."""
+
+    @property
+    def disabled_collisions(self) -> frozenset[frozenset[str]]:
+        """Link pairs never checked (SRDF ``disable_collisions``)."""
+
+
+@dataclass(frozen=True, eq=False)
+class Binding:
+    """The per-scene part of a world: object placements and active pairs.
+
+    Attributes:
+        placements: ``(parent joint, parent frame, placement)`` for each object
+            geometry, in world order.
+        decisions: Whether each of the world's name pairs is checked.
+        active: Symmetric ``ngeoms × ngeoms`` matrix of the pairs to check.
+        active_indices: Indices into ``geometry.collisionPairs`` of those pairs.
+    """
+
+    placements: tuple[tuple[int, int, pin.SE3], ...]
+    decisions: BoolArray
+    active: BoolMatrix
+    active_indices: tuple[int, ...]
+
+
+class CollisionWorld:
+    """Robot and object geometry in one GeometryModel, with a broadphase manager.
+
+    A world depends only on the robot and on the set of object names and
+    shapes, so every scene with that set shares it: poses, attachments and the
+    ACM are a :class:`Binding` written into the world before a query
+    (:meth:`bind`), which is a no-op when the same binding is already in.
+    Robot geometry comes first, with the robot's indices; objects follow,
+    sorted by name. Coal shapes are shared, never copied.
+
+    Checked pairs: the robot's self pairs plus its SRDF-disabled link pairs
+    (so an ACM can re-enable them), every robot geometry with every object,
+    and every pair of objects where at least one is attached.
+    """
+
+    def __init__(self, robot: RobotLike, key: GeometryKey) -> None:
+        """Build the world of ``robot`` with the objects of ``key``."""
+        self.robot = robot
+        self.key = key
+        model = robot.model
+        self.model = model
+        robot_geometry = robot.collision_model
+        geometry = pin.GeometryModel()
+        for go in robot_geometry.geometryObjects:
+            geometry.addGeometryObject(go)
+        self.num_robot_geometries: int = int(robot_geometry.ngeoms)
+        owners = [model.frames[go.parentFrame].name for go in robot_geometry.geometryObjects]
+        self.object_ids: dict[str, int] = {}
+        for name, shape in key:
+            go = pin.GeometryObject(name, 0, 0, pin.SE3.Identity(), coal_geometry(shape))
+            self.object_ids[name] = int(geometry.addGeometryObject(go))
+            owners.append(name)
+        self.owners: tuple[str, ...] = tuple(owners)
+        self.geometry = geometry
+        self._add_pairs(robot, robot_geometry)
+        self.pairs = np.array(
+            [(cp.first, cp.second) for cp in geometry.collisionPairs], dtype=int
+        ).reshape(-1, 2)
+        self._robot_names = frozenset(owners[: self.num_robot_geometries])
+        name_pair_index: dict[tuple[str, str], int] = {}
+        for i, j in self.pairs:
+            name_pair_index.setdefault((owners[i], owners[j]), len(name_pair_index))
+        self.name_pairs: tuple[tuple[str, str], ...] = tuple(name_pair_index)
+        """Distinct ``(owner, owner)`` name pairs, in pair order."""
+        self.pair_name_ids = np.array(
+            [name_pair_index[(owners[i], owners[j])] for i, j in self.pairs], dtype=int
+        )
+        """For each collision pair, the index of its name pair."""
+        self.name_pair_ids: dict[str, list[int]] = {}
+        for k, (a, b) in enumerate(self.name_pairs):
+            self.name_pair_ids.setdefault(a, []).append(k)
+            self.name_pair_ids.setdefault(b, []).append(k)
+        self.data = model.createData()
+        self.frame_data = model.createData()
+        self.geometry_data = geometry.createData()
+        self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
+            model, geometry, self.geometry_data
+        )
+        self.aabbs: list[Any] = [obj.getAABB() for obj in self.manager.getCollisionObjects()]
+        """World AABB of every geometry (live views, updated by each broadphase check)."""
+        self.bound: Binding | None = None
+        self._pool: Any = None
+        self._pool_bound: Binding | None = None
+
+    def _add_pairs(self, robot: RobotLike, robot_geometry: Any) -> None:
+        geometry = self.geometry
+        n = self.num_robot_geometries
+        seen: set[tuple[int, int]] = set()
+        for cp in robot_geometry.collisionPairs:
+            geometry.addCollisionPair(pin.CollisionPair(cp.first, cp.second))
+            seen.add((min(cp.first, cp.second), max(cp.first, cp.second)))
+        joints = [go.parentJoint for go in robot_geometry.geometryObjects]
+        disabled = robot.disabled_collisions
+        for i in range(n):
+            for j in range(i + 1, n):
+                pair = frozenset((self.owners[i], self.owners[j]))
+                if (i, j) not in seen and joints[i] != joints[j] and pair in disabled:
+                    geometry.addCollisionPair(pin.CollisionPair(i, j))
+        objects = sorted(self.object_ids.values())
+        for k, o in enumerate(objects):
+            for i in range(n):
+                geometry.addCollisionPair(pin.CollisionPair(i, o))
+            for p in objects[:k]:
+                geometry.addCollisionPair(pin.CollisionPair(p, o))
+
+    def is_robot_geometry(self, index: int) -> bool:
+        """Whether geometry ``index`` belongs to the robot (not to an object)."""
+        return index < self.num_robot_geometries
+
+    def placements(
+        self,
+        objects: Mapping[str, CollisionObject],
+        attached: Mapping[str, AttachedObject],
+    ) -> tuple[tuple[int, int, pin.SE3], ...]:
+        """Parent joint, parent frame and placement of each object geometry."""
+        model = self.model
+        out: list[tuple[int, int, pin.SE3]] = []
+        for name, _shape in self.key:
+            if name in objects:
+                out.append((0, 0, objects[name].pose))
+            else:
+                held = attached[name]
+                frame_id = int(model.getFrameId(held.link))
+                frame = model.frames[frame_id]
+                out.append((int(frame.parentJoint), frame_id, frame.placement * held.object.pose))
+        return tuple(out)
+
+    def decide(
+        self,
+        attached: Mapping[str, AttachedObject],
+        acm: AllowedCollisionMatrix,
+        base: BoolArray | None = None,
+        names: Iterable[str] = (),
+    ) -> BoolArray:
+        """Whether each name pair is checked, given the attachments and the ACM.
+
+        With ``base`` (the decisions of a parent scene), only the name pairs
+        involving ``names`` are decided again.
+        """
+        if base is None:
+            todo: Iterable[int] = range(len(self.name_pairs))
+            decisions = np.zeros(len(self.name_pairs), dtype=bool)
+        else:
+            todo = sorted({k for name in names for k in self.name_pair_ids.get(name, ())})
+            decisions = base.copy()
+        for k in todo:
+            a, b = self.name_pairs[k]
+            decisions[k] = self._check(
+                a, a in self._robot_names, b, b in self._robot_names, attached, acm
+            )
+        return decisions
+
+    @staticmethod
+    def _check(
+        a: str,
+        a_robot: bool,
+        b: str,
+        b_robot: bool,
+        attached: Mapping[str, AttachedObject],
+        acm: AllowedCollisionMatrix,
+    ) -> bool:
+        if acm.allowed(a, b):
+            return False
+        if a_robot and b_robot:
+            return True
+        held_a, held_b = attached.get(a), attached.get(b)
+        if a_robot:
+            return held_b is None or a not in held_b.touch_links
+        if b_robot:
+            return held_a is None or b not in held_a.touch_links
+        return held_a is not None or held_b is not None
+
+    def binding(
+        self,
+        placements: tuple[tuple[int, int, pin.SE3], ...],
+        decisions: BoolArray,
+    ) -> Binding:
+        """The binding of these placements and name-pair decisions."""
+        flat = decisions[self.pair_name_ids]
+        active = np.zeros((len(self.owners), len(self.owners)), dtype=bool)
+        first, second = self.pairs[flat].T
+        active[first, second] = active[second, first] = True
+        indices = tuple(np.flatnonzero(flat).tolist())
+        return Binding(placements, decisions, active, indices)
+
+    def bind(self, binding: Binding) -> None:
+        """Write ``binding`` into the shared geometry, unless it is already there."""
+        if self.bound is binding:
+            return
+        geometry_objects = self.geometry.geometryObjects
+        for (name, _shape), (joint, frame, placement) in zip(
+            self.key, binding.placements, strict=True
+        ):
+            go = geometry_objects[self.object_ids[name]]
+            go.parentJoint = joint
+            go.parentFrame = frame
+            go.placement = placement
+        self.geometry_data.setActiveCollisionPairs(self.geometry, binding.active)
+        self.bound = binding
+
+    def collide_batch(
+        self, binding: Binding, states: FloatMatrix, threads: int, stop_at_first: bool
+    ) -> BoolArray:
+        """Collision flags of many states at once, on a pool of ``threads`` managers.
+
+        Args:
+            binding: The scene's binding.
+            states: Joint states, shape ``(N, nq)``.
+            threads: OpenMP threads (pinocchio releases the GIL here).
+            stop_at_first: Stop the batch at the first colliding state; the
+                flags after it are then meaningless.
+        """
+        self.bind(binding)
+        pool = self._pool
+        if pool is None or pool.size() < threads:
+            pool = pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager(
+                self.model, self.geometry, max(threads, 1)
+            )
+            self._pool, self._pool_bound = pool, None
+        if self._pool_bound is not binding:
+            ids = pin.StdVec_Index()
+            for index in self.object_ids.values():
+                ids.append(index)
+            pool.sync(self.geometry, ids)
+            pool.update(self.geometry_data)
+            self._pool_bound = binding
+        flags = pin.computeCollisionsInParallel(threads, pool, states.T, True, stop_at_first)
+        return np.asarray(flags, dtype=bool)
+
+
+class WorldCache:
+    """Least-recently-used collision worlds of one robot, keyed by geometry set."""
+
+    def __init__(self, robot: RobotLike, size: int = 16) -> None:
+        """A cache of at most ``size`` worlds for ``robot``."""
+        self.robot = robot
+        self.size = size
+        self._worlds: OrderedDict[GeometryKey, CollisionWorld] = OrderedDict()
+
+    def get(self, names_and_shapes: Iterable[tuple[str, Shape]]) -> CollisionWorld:
+        """The world for these objects, built on first use."""
+        key: GeometryKey = tuple(sorted(names_and_shapes, key=lambda item: item[0]))
+        world = self._worlds.get(key)
+        if world is None:
+            world = CollisionWorld(self.robot, key)
+            self._worlds[key] = world
+            while len(self._worlds) > self.size:
+                self._worlds.popitem(last=False)
+        else:
+            self._worlds.move_to_end(key)
+        return world
+
+    def __len__(self) -> int:
+        return len(self._worlds)
