@@ -1,0 +1,46 @@
+"""``taskc validate FILE...``: check task files before any planning."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+
+def validate(
+    files: Annotated[list[Path], typer.Argument(help="Task files to check.", show_default=False)],
+    as_json: Annotated[
+        bool,
+        typer.Option(
+            "--json", help="Print a JSON list of {file, line, column, path, message, severity}."
+        ),
+    ] = False,
+) -> None:
+    """Check task files: YAML syntax, schema, names and references; every error at once.
+
+    Exit code 0 when every file is valid, 1 otherwise.
+    """
+    from taskc.spec import validate_file
+
+    diagnostics = []
+    for file in files:
+        diagnostics.extend(validate_file(file))
+    errors = [d for d in diagnostics if d.severity == "error"]
+    if as_json:
+        print(json.dumps([d.to_dict() for d in diagnostics], indent=2))
+    else:
+        for d in diagnostics:
+            print(str(d))
+        bad = len({d.file for d in errors})
+        if errors:
+            noun = "error" if len(errors) == 1 else "errors"
+            print(f"{len(errors)} {noun} in {bad} of {len(files)} file(s)", file=sys.stderr)
+        else:
+            warnings = len(diagnostics)
+            note = f" ({warnings} warning{'s' if warnings != 1 else ''})" if warnings else ""
+            print(f"{len(files)} file(s) valid{note}", file=sys.stderr)
+    if errors:
+        raise typer.Exit(1)

@@ -1,0 +1,80 @@
+"""World objects of a task's scene (``scene:`` inline or an included scene file)."""
+
+from __future__ import annotations
+
+from typing import Annotated, Self
+
+from annotated_types import Len
+from pydantic import Field, model_validator
+
+from taskc.spec.fields import Name, Positive, SpecModel, Vec3, length, spec_error
+from taskc.spec.geometry import Pose
+
+SHAPES = ("box", "cylinder", "sphere", "mesh")
+"""The shape keys of a scene object; each object has exactly one."""
+
+
+class CylinderShape(SpecModel):
+    """A cylinder along its local z axis, centred on its pose."""
+
+    radius: Positive = Field(description="Radius in m.")
+    height: Positive = Field(description="Height (length along z) in m.")
+
+
+class SphereShape(SpecModel):
+    """A sphere centred on its pose."""
+
+    radius: Positive = Field(description="Radius in m.")
+
+
+class MeshShape(SpecModel):
+    """A triangle mesh from a file (STL, OBJ, DAE), relative to the task file."""
+
+    file: Name = Field(description="Path of the mesh file, relative to the task file.")
+    scale: Vec3 = Field(default=(1.0, 1.0, 1.0), description="Scale per axis.")
+
+
+BoxSize = Annotated[
+    Annotated[tuple[Positive, ...], Len(3, 3)], length(3, "[size_x, size_y, size_z]")
+]
+
+
+class SceneObject(SpecModel):
+    """A collision object: one shape and a pose (of its centre), optional subframes."""
+
+    box: BoxSize | None = Field(
+        default=None, description="A box [size_x, size_y, size_z] in m, centred on the pose."
+    )
+    cylinder: CylinderShape | None = Field(default=None, description="A cylinder {radius, height}.")
+    sphere: SphereShape | None = Field(default=None, description="A sphere {radius}.")
+    mesh: MeshShape | None = Field(default=None, description="A mesh {file, scale}.")
+    pose: Pose = Field(
+        default_factory=Pose, description="Pose of the shape's centre (default: world origin)."
+    )
+    subframes: dict[Name, Pose] = Field(
+        default_factory=dict,
+        description="Named frames on the object (poses relative to the object), usable "
+        "as 'object/subframe'.",
+    )
+
+    @model_validator(mode="after")
+    def _one_shape(self) -> Self:
+        given = [s for s in SHAPES if getattr(self, s) is not None]
+        if not given:
+            raise spec_error("an object needs a shape: one of box, cylinder, sphere, mesh")
+        if len(given) > 1:
+            raise spec_error(f"an object has one shape, got {' and '.join(given)}", at=given[1])
+        return self
+
+    @property
+    def shape(self) -> str:
+        """The shape key given: ``box``, ``cylinder``, ``sphere`` or ``mesh``."""
+        return next(s for s in SHAPES if getattr(self, s) is not None)
+
+
+class SceneSpec(SpecModel):
+    """The world: collision objects by name."""
+
+    objects: dict[Name, SceneObject] = Field(
+        default_factory=dict, description="Collision objects by name."
+    )

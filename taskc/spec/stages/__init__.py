@@ -1,0 +1,1 @@
+"""Parameter models of every stage type, one module per family."""

@@ -1,0 +1,207 @@
+"""Loading and validating task files: YAML, schema, then the registered semantic checks.
+
+Later passes (robot names, interface directions) hook in with
+:func:`register_check`: a check receives the :class:`LoadedTask` and returns
+diagnostics located with :meth:`LoadedTask.diagnostic`, so every error of every
+pass reads ``FILE:LINE:COL: error: <yaml path>: <message>``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import ValidationError
+
+from taskc.errors import ConfigError, Diagnostic, Severity
+from taskc.spec.diagnostics import from_validation_error, sort_diagnostics
+from taskc.spec.loader import load_yaml
+from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
+from taskc.spec.task import _MODULE_PATH, TaskSpec, assign_paths
+
+
+@dataclass(frozen=True)
+class LoadedTask:
+    """A task file that passed the schema: the spec, the marks of its nodes, its file.
+
+    Attributes:
+        spec: The validated task; every stage spec knows its ``yaml_path``.
+        marks: Where every node of the file (and its includes) is written.
+        file: The path as the user gave it.
+    """
+
+    spec: TaskSpec
+    marks: SourceMap
+    file: str
+
+    @property
+    def directory(self) -> str:
+        """The directory relative paths in the task file are resolved against."""
+        return os.path.dirname(self.file)
+
+    def locate(self, path: YamlPath, *, key: bool = False) -> Mark:
+        """Where the node at ``path`` (or, with ``key``, its key) is written."""
+        return self.marks.locate(path, key=key)
+
+    def diagnostic(
+        self,
+        path: YamlPath,
+        message: str,
+        *,
+        severity: Severity = "error",
+        key: bool = False,
+    ) -> Diagnostic:
+        """A diagnostic located at the node ``path`` of this task.
+
+        Args:
+            path: The YAML path of the offending node, e.g. ``stage.yaml_path + ("group",)``.
+            message: What is wrong and how to fix it.
+            severity: ``"error"`` or ``"warning"``.
+            key: Point at the node's key rather than its value.
+
+        Returns:
+            The diagnostic, with the file, line and column of the node.
+        """
+        mark = self.locate(path, key=key)
+        return Diagnostic(mark.file, mark.line, mark.column, format_path(path), message, severity)
+
+
+Check = Callable[[LoadedTask], Iterable[Diagnostic]]
+"""A semantic check of a schema-valid task."""
+
+_CHECKS: list[Check] = []
+
+
+def register_check(check: Check) -> Check:
+    """Add a semantic check run by :func:`validate_file` after the schema (usable as a decorator).
+
+    Args:
+        check: Receives the loaded task, returns its diagnostics.
+
+    Returns:
+        The check itself.
+    """
+    if check not in _CHECKS:
+        _CHECKS.append(check)
+    return check
+
+
+def registered_checks() -> list[Check]:
+    """The semantic checks, in registration order."""
+    return list(_CHECKS)
+
+
+def _load_plugins(data: Any, marks: SourceMap) -> list[Diagnostic]:
+    """Import the modules named under ``plugins:`` so they can register stage types."""
+    if not isinstance(data, dict) or not isinstance(data.get("plugins"), list):
+        return []
+    found: list[Diagnostic] = []
+    for i, name in enumerate(data["plugins"]):
+        if not isinstance(name, str) or not _MODULE_PATH.fullmatch(name):
+            continue  # the schema reports it
+        try:
+            importlib.import_module(name)
+        except Exception as exc:  # a plugin's own failure must not crash validation
+            mark = marks.locate(("plugins", i))
+            found.append(
+                Diagnostic(
+                    mark.file,
+                    mark.line,
+                    mark.column,
+                    format_path(("plugins", i)),
+                    f"cannot import plugin '{name}': {type(exc).__name__}: {exc}",
+                )
+            )
+    return found
+
+
+def check_schema(
+    data: Any, marks: SourceMap, file: str
+) -> tuple[TaskSpec | None, list[Diagnostic]]:
+    """Validate loaded data against :class:`TaskSpec`.
+
+    Args:
+        data: The document's content.
+        marks: Its source map.
+        file: The task file.
+
+    Returns:
+        The spec (None if invalid) and the schema diagnostics.
+    """
+    if data is None:
+        mark = marks.locate(())
+        return None, [Diagnostic(file, mark.line, mark.column, "", "the task file is empty")]
+    if isinstance(data, dict):
+        # top-level "x-..." keys hold YAML anchors for reuse; they are not part of the task
+        data = {k: v for k, v in data.items() if not (isinstance(k, str) and k.startswith("x-"))}
+    try:
+        spec = TaskSpec.model_validate(data)
+    except ValidationError as error:
+        return None, from_validation_error(error, marks, TaskSpec)
+    except RecursionError:
+        return None, [Diagnostic(file, 1, 1, "", "the task is nested too deeply")]
+    return assign_paths(spec), []
+
+
+def _load(
+    path: str | os.PathLike[str], text: str | None
+) -> tuple[LoadedTask | None, list[Diagnostic]]:
+    document = load_yaml(path, text)
+    diagnostics = list(document.diagnostics)
+    if not document.ok:
+        return None, sort_diagnostics(diagnostics)
+    diagnostics += _load_plugins(document.data, document.marks)
+    spec, found = check_schema(document.data, document.marks, document.file)
+    diagnostics += found
+    if spec is None or any(d.severity == "error" for d in diagnostics):
+        return None, sort_diagnostics(diagnostics)
+    return LoadedTask(spec, document.marks, document.file), sort_diagnostics(diagnostics)
+
+
+def load_task(path: str | os.PathLike[str], text: str | None = None) -> LoadedTask:
+    """Load a task file and validate it against the schema (no semantic checks).
+
+    Args:
+        path: The task file.
+        text: Its content, when it is not read from disk.
+
+    Returns:
+        The loaded task.
+
+    Raises:
+        ConfigError: With every diagnostic found, if the file is not schema-valid.
+    """
+    task, diagnostics = _load(path, text)
+    if task is None:
+        raise ConfigError(diagnostics)
+    return task
+
+
+def validate_file(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    checks: Sequence[Check] | None = None,
+) -> list[Diagnostic]:
+    """Every problem of a task file: YAML, schema, then the semantic checks.
+
+    Semantic checks run only on a schema-valid file; all of them run, and all
+    their diagnostics are returned together.
+
+    Args:
+        path: The task file.
+        text: Its content, when it is not read from disk.
+        checks: The semantic checks to run (default: the registered ones).
+
+    Returns:
+        The diagnostics in file order; no error means the file is valid.
+    """
+    task, diagnostics = _load(path, text)
+    if task is None:
+        return diagnostics
+    for check in registered_checks() if checks is None else checks:
+        diagnostics.extend(check(task))
+    return sort_diagnostics(diagnostics)

@@ -1,0 +1,2 @@
+# expect: 1:1: the task file is empty
+# nothing but comments

@@ -1,0 +1,5 @@
+serial: pick
+stages:
+  - move_to: open hand
+    plannr: sampling
+    goal: open

@@ -1,0 +1,3 @@
+serial: a
+stages:
+  - include: cycle_b.yaml
