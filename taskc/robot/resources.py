@@ -27,8 +27,16 @@ def package_dir(package: str) -> Path:
 
 
 def bundled_dir() -> Path:
-    """The folder of the bundled robot configs (``robots/`` next to the ``taskc`` package)."""
-    return Path(__file__).resolve().parents[2] / "robots"
+    """The folder of the bundled robot configs.
+
+    In a source checkout (and an editable install) that is ``robots/`` next to the
+    ``taskc`` package; a wheel installs the same files as data under
+    ``<prefix>/share/taskc/robots``.
+    """
+    source = Path(__file__).resolve().parents[2] / "robots"
+    if source.is_dir():
+        return source
+    return Path(sysconfig.get_paths()["data"]) / "share" / "taskc" / "robots"
 
 
 def resolve_uri(uri: str, base_dir: Path, package_dirs: list[str]) -> Path | None:
