@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from types import MappingProxyType
 
 import numpy as np
 import pinocchio as pin
 
+from taskc.core.kinematic_scene import ClearanceResult as KinematicClearance
 from taskc.errors import unknown_name
-from taskc.scene import frames
+from taskc.scene import frames, kinematic
 from taskc.scene.acm import AllowedCollisionMatrix, as_names
 from taskc.scene.checks import check_acm_names, check_link, check_new_name, check_state
 from taskc.scene.errors import SceneError
@@ -351,6 +352,35 @@ class PlanningScene:
             return clearance(self._world, binding, self._state_arg(q), objects, include)
         except (ValueError, TypeError):
             raise self._bad_state(q) from None
+
+    # ------------------------------------------- KinematicScene (cost terms)
+
+    def joint_positions(self, joint_names: Sequence[str]) -> FloatArray:
+        """The scene's values of ``joint_names`` (core's ``KinematicScene``)."""
+        return kinematic.joint_positions(self, joint_names)
+
+    def link_pose(self, link: str, joint_names: Sequence[str], positions: FloatArray) -> FloatArray:
+        """World pose (4x4) of ``link`` with the given joints set; KeyError if unknown."""
+        return kinematic.link_pose(self, link, joint_names, positions)
+
+    def clearance(
+        self,
+        joint_names: Sequence[str],
+        positions: FloatArray,
+        *,
+        group: str | None,
+        with_world: bool,
+        cumulative: bool,
+    ) -> KinematicClearance:
+        """Distance of ``group`` to the world or the robot (see ``taskc.scene.kinematic``)."""
+        return kinematic.clearance(
+            self,
+            joint_names,
+            positions,
+            group=group,
+            with_world=with_world,
+            cumulative=cumulative,
+        )
 
     # -------------------------------------------------------------------- frames
 

@@ -248,6 +248,8 @@ class CollisionWorld:
             stop_at_first: Stop the batch at the first colliding state; the
                 flags after it are then meaningless.
         """
+        if len(states) == 0:
+            return np.zeros(0, dtype=bool)
         self.bind(binding)
         pool = self._pool
         if pool is None or pool.size() < threads:
@@ -260,6 +262,12 @@ class CollisionWorld:
             for index in self.object_ids.values():
                 ids.append(index)
             pool.sync(self.geometry, ids)
+            # The pool copies placements from geometry_data: give every geometry a real
+            # placement first (a fresh GeometryData holds uninitialized ones, and coal
+            # then rejects their bounding volumes at random).
+            pin.updateGeometryPlacements(
+                self.model, self.data, self.geometry, self.geometry_data, states[0]
+            )
             pool.update(self.geometry_data)
             self._pool_bound = binding
         flags = pin.computeCollisionsInParallel(threads, pool, states.T, True, stop_at_first)

@@ -1,0 +1,342 @@
+"""The independent check: replay each solution of a file against its robot and start scene."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from taskc.check.collisions import CollisionTracker, densify
+from taskc.check.motion import (
+    Issue,
+    JointLimits,
+    check_accelerations,
+    check_positions,
+    check_times,
+    check_velocities,
+    velocity_jumps,
+)
+from taskc.check.report import CheckReport, Finding, SolutionSummary
+from taskc.check.scene_changes import apply_change
+from taskc.check.tolerances import CheckOptions
+from taskc.errors import ConfigError, Diagnostic
+from taskc.record.solution_file import read_solution_file
+from taskc.record.solution_model import (
+    PlannedSolution,
+    SceneChangeSegment,
+    SolutionDocument,
+    TrajectorySegment,
+)
+from taskc.robot.loader import bundled_robots, load_robot
+from taskc.robot.model import RobotModel
+from taskc.scene import PlanningScene
+from taskc.scene.serialize import scene_from_dict
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+def _error(file: str, path: str, message: str) -> ConfigError:
+    return ConfigError([Diagnostic(file, 0, 0, path, message)])
+
+
+def load_document_robot(
+    document: SolutionDocument, base_dir: Path, file: str = ""
+) -> tuple[RobotModel, list[str]]:
+    """The robot a file names: its config path if it exists, else the bundled robot.
+
+    Returns:
+        The robot and notes on how it was found.
+
+    Raises:
+        ConfigError: Neither can be loaded, or the config is of another robot.
+    """
+    reference = document.robot
+    notes: list[str] = []
+    if reference.config is not None:
+        config = Path(reference.config).expanduser()
+        config = config if config.is_absolute() else base_dir / config
+        if config.is_file():
+            robot = load_robot(config)
+            if robot.name != reference.name:
+                message = f"the config loads robot '{robot.name}', not '{reference.name}'"
+                raise _error(file, "robot.config", message)
+            return robot, [f"robot config {config}"]
+        if reference.name not in bundled_robots():
+            raise _error(file, "robot.config", f"robot config not found: {config}")
+        notes.append(f"robot config {config} not found; using the bundled '{reference.name}'")
+    if reference.name not in bundled_robots():
+        known = ", ".join(bundled_robots())
+        message = f"'{reference.name}' is not a bundled robot ({known}); give robot.config"
+        raise _error(file, "robot.name", message)
+    return load_robot(reference.name), notes
+
+
+def _joint_units(robot: RobotModel) -> tuple[str, ...]:
+    model = robot.model
+    units: list[str] = []
+    for j in range(1, model.njoints):
+        joint = model.joints[j]
+        if joint.nq == 0:
+            continue
+        short = joint.shortname()
+        prismatic = "Prismatic" in short or short in (
+            "JointModelPX",
+            "JointModelPY",
+            "JointModelPZ",
+        )
+        units.append("m" if prismatic else "rad")
+    return tuple(units)
+
+
+class _Replay:
+    """Replays the solutions of one document; shared robot, start scene and limits."""
+
+    def __init__(
+        self,
+        document: SolutionDocument,
+        robot: RobotModel,
+        base_dir: Path,
+        file: str,
+        options: CheckOptions,
+    ) -> None:
+        self.document = document
+        self.robot = robot
+        self.base_dir = base_dir
+        self.options = options
+        names = robot.joint_names
+        index = {n: i for i, n in enumerate(names)}
+        missing = [n for n in names if n not in set(document.joint_names)]
+        unknown = [n for n in document.joint_names if n not in index]
+        if missing or unknown:
+            parts = [f"missing {', '.join(missing)}"] if missing else []
+            parts += [f"unknown {', '.join(unknown)}"] if unknown else []
+            message = f"joint_names do not match robot '{robot.name}': {'; '.join(parts)}"
+            raise _error(file, "joint_names", message)
+        self.index = index
+        order = np.array([index[n] for n in document.joint_names], dtype=int)
+        self.start = np.zeros(len(names))
+        self.start[order] = document.start.positions
+        units = _joint_units(robot)
+        self.limits = JointLimits(
+            names,
+            robot.lower,
+            robot.upper,
+            robot.velocity_limits,
+            robot.acceleration_limits,
+            units,
+        )
+        self.max_steps = np.array(
+            [options.max_step_m if u == "m" else options.max_step_rad for u in units]
+        )
+        self.scene = scene_from_dict(
+            robot, document.scene, self.start, path="scene", base_dir=base_dir, file=file
+        )
+
+    def run(self, number: int, solution: PlannedSolution) -> tuple[SolutionSummary, list[Finding]]:
+        """Replay one solution: its summary and findings."""
+        opts = self.options
+        findings: list[Finding] = []
+
+        def add(segment: int | None, stage: str, issues: Iterable[Issue]) -> None:
+            ordered = sorted(issues, key=lambda i: -1.0 if i[0] is None else i[0])
+            findings.extend(Finding(number, segment, stage, t, k, m) for t, k, m in ordered)
+
+        q = self.start.copy()
+        velocity: FloatArray | None = np.zeros_like(q)
+        scene = self.scene
+        tracker = CollisionTracker()
+        start_issues = check_positions(np.zeros(1), q[None], self.limits, opts.position_tolerance)
+        start_issues = [(None, k, f"start state: {m}") for _, k, m in start_issues]
+        start_issues += [
+            (None, "collision", f"start state: {m}")
+            for _, m in tracker.check(scene, [None], q[None])
+        ]
+        add(None, "", start_issues)
+        moved = False
+        motions = changes = waypoints = 0
+        for j, segment in enumerate(solution.segments):
+            if isinstance(segment, SceneChangeSegment):
+                changes += 1
+                path = f"solutions[{number}].segments[{j}].scene_change"
+                scene, problems = apply_change(
+                    scene.with_state(q), segment.scene_change, opts, path, self.base_dir
+                )
+                issues: list[Issue] = [(None, k, m) for k, m in problems]
+                issues += [(t, "collision", m) for t, m in tracker.check(scene, [None], q[None])]
+                add(j, segment.stage, issues)
+                continue
+            motions += 1
+            waypoints += len(segment.points)
+            issues, q, velocity = self._motion(segment, q, velocity, moved, scene, tracker)
+            moved = True
+            scene = scene.with_state(q)
+            add(j, segment.stage, issues)
+        end: list[Issue] = []
+        if velocity is not None:
+            texts = velocity_jumps(
+                velocity,
+                np.zeros_like(velocity),
+                self.limits.names,
+                self.limits.units,
+                opts.velocity_join_tolerance,
+                "at the end of the solution (it must end at rest)",
+            )
+            end += [(None, "continuity", t) for t in texts]
+        total = sum(s.duration for s in solution.segments if isinstance(s, TrajectorySegment))
+        if abs(total - solution.duration_s) > opts.time_tolerance:
+            message = (
+                f"duration_s is {solution.duration_s:.6g} s, but the motions last {total:.6g} s"
+            )
+            end.append((None, "duration", message))
+        add(None, "", end)
+        summary = SolutionSummary(
+            number,
+            solution.cost,
+            solution.duration_s,
+            motions,
+            changes,
+            waypoints,
+            tracker.checked,
+            len(findings),
+        )
+        return summary, findings
+
+    def _motion(
+        self,
+        segment: TrajectorySegment,
+        q: FloatArray,
+        velocity: FloatArray | None,
+        moved: bool,
+        scene: PlanningScene,
+        tracker: CollisionTracker,
+    ) -> tuple[list[Issue], FloatArray, FloatArray | None]:
+        """Check one motion from state ``q``; its issues, end state and end velocity."""
+        opts = self.options
+        idx = np.array([self.index[n] for n in segment.joint_names], dtype=int)
+        limits = self.limits.subset(idx)
+        times = segment.times()
+        positions = segment.positions()
+        velocities = segment.velocities()
+        accelerations = segment.accelerations()
+        issues = check_times(times, opts.time_tolerance)
+        gap = positions[0] - q[idx]
+        far = np.flatnonzero(np.abs(gap) > opts.join_tolerance)
+        if len(far):
+            what = "the end of the previous motion" if moved else "start.positions"
+            jumps = ", ".join(
+                f"{limits.names[k]} by {gap[k]:+.3g} {limits.units[k]}" for k in far[:3]
+            )
+            more = f" and {len(far) - 3} more" if len(far) > 3 else ""
+            issues.append(
+                (
+                    0.0,
+                    "continuity",
+                    f"does not start at {what}: {jumps}{more} (tolerance {opts.join_tolerance:g})",
+                )
+            )
+        issues += check_positions(times, positions, limits, opts.position_tolerance)
+        timed = not any(k == "timing" for _, k, _ in issues) and len(times) > 1
+        if timed:
+            issues += check_velocities(times, positions, velocities, limits, opts.limit_margin)
+            issues += check_accelerations(
+                times, positions, velocities, accelerations, limits, opts.limit_margin
+            )
+        end_velocity: FloatArray | None = None
+        if velocities is not None:
+            entering = np.zeros_like(q)
+            entering[idx] = velocities[0]
+            if velocity is not None:
+                texts = velocity_jumps(
+                    velocity,
+                    entering,
+                    self.limits.names,
+                    self.limits.units,
+                    opts.velocity_join_tolerance,
+                    "at the start of the motion",
+                )
+                issues += [(0.0, "continuity", t) for t in texts]
+            end_velocity = np.zeros_like(q)
+            end_velocity[idx] = velocities[-1]
+        states = np.repeat(q[None], len(times), axis=0)
+        states[:, idx] = positions
+        if timed:
+            dense_t, dense_q = densify(times, states, self.max_steps)
+        else:
+            dense_t, dense_q = densify(np.arange(len(times), dtype=float), states, self.max_steps)
+            dense_t = np.interp(dense_t, np.arange(len(times), dtype=float), times)
+        issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
+        return issues, states[-1].copy(), end_velocity
+
+
+def check_document(
+    document: SolutionDocument,
+    *,
+    file: str = "",
+    base_dir: str | os.PathLike[str] = ".",
+    solution: int | None = None,
+    options: CheckOptions | None = None,
+) -> CheckReport:
+    """Replay the solutions of a document against its robot and start scene.
+
+    Checks, for each solution: every motion starts where the previous one ended
+    (the first at ``start.positions``); times start at 0 and increase; every
+    waypoint is within the position limits; stored and position-implied
+    velocities and accelerations are within the limits plus the margin;
+    velocities are continuous, from rest to rest; the robot, and the objects it
+    holds, are collision-free at every waypoint and at interpolated states in
+    between, under the scene changes in file order; stated attach and detach
+    poses match the replayed ones; ``duration_s`` is the sum of the motions.
+
+    Args:
+        document: A validated document.
+        file: Its file name, for messages.
+        base_dir: Where relative paths in the document resolve (robot config, meshes).
+        solution: Check only this solution (its index); all by default.
+        options: Tolerances (defaults: :class:`CheckOptions`).
+
+    Returns:
+        The report: a summary per solution and every finding.
+
+    Raises:
+        ConfigError: The document cannot be replayed: unknown robot, joints
+            that do not match it, a malformed scene, a solution index out of range.
+    """
+    opts = options or CheckOptions()
+    count = len(document.solutions)
+    if solution is not None and not 0 <= solution < count:
+        known = f"0 to {count - 1}" if count else "none"
+        message = f"solution {solution} does not exist; the file has {count} ({known})"
+        raise _error(file, "solutions", message)
+    folder = Path(base_dir)
+    robot, notes = load_document_robot(document, folder, file)
+    replay = _Replay(document, robot, folder, file, opts)
+    report = CheckReport(file, document.task, robot.name, notes=notes)
+    chosen = range(count) if solution is None else [solution]
+    for i in chosen:
+        summary, findings = replay.run(i, document.solutions[i])
+        report.solutions.append(summary)
+        report.findings.extend(findings)
+    return report
+
+
+def check_solution_file(
+    path: str | os.PathLike[str],
+    solution: int | None = None,
+    options: CheckOptions | None = None,
+) -> CheckReport:
+    """Read a solution file and check it (:func:`check_document`).
+
+    Raises:
+        ConfigError: The file is missing, not JSON, not ``taskc.solution/1``,
+            or cannot be replayed; every diagnostic names the JSON path.
+    """
+    file = os.fspath(path)
+    document = read_solution_file(file)
+    base_dir = Path(file).resolve().parent
+    return check_document(
+        document, file=file, base_dir=base_dir, solution=solution, options=options
+    )

@@ -1,0 +1,57 @@
+"""``taskc check FILE``: replay a solution file against its robot and scene, independently."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from taskc.errors import ConfigError, Diagnostic, TaskcError
+
+
+def _location(d: Diagnostic) -> str:
+    where = f"{d.file}:{d.line}:{d.column}" if d.line else d.file
+    path = f"{d.path}: " if d.path else ""
+    return (
+        f"{where}: {d.severity}: {path}{d.message}" if where else f"{d.severity}: {path}{d.message}"
+    )
+
+
+def check(
+    file: Annotated[
+        Path, typer.Argument(help="A solution file (taskc.solution/1).", show_default=False)
+    ],
+    solution: Annotated[
+        int | None,
+        typer.Option("--solution", "-s", help="Check only this solution (0 = the best).", min=0),
+    ] = None,
+) -> None:
+    """Replay solutions against the robot and scene they name: joins, limits, collisions.
+
+    Prints a summary per solution followed by its findings. Exit code 0 when
+    every checked solution is valid, 1 when one is not or the file is invalid.
+    """
+    from taskc.check import check_solution_file
+
+    try:
+        report = check_solution_file(file, solution)
+    except ConfigError as error:
+        for d in error.diagnostics:
+            print(_location(d), file=sys.stderr)
+        print(f"{file}: not checked: the file is invalid", file=sys.stderr)
+        raise typer.Exit(1) from None
+    except TaskcError as error:
+        print(f"{file}: error: {error}", file=sys.stderr)
+        raise typer.Exit(1) from None
+    except Exception as error:  # a bug, not the file's fault: still no traceback for users
+        print(
+            f"{file}: internal error while checking: {type(error).__name__}: {error}",
+            file=sys.stderr,
+        )
+        raise typer.Exit(1) from None
+    for line in report.lines():
+        typer.echo(line)
+    if not report.ok:
+        raise typer.Exit(1)

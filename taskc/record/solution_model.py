@@ -1,0 +1,467 @@
+"""Pydantic models of the solution file ``taskc.solution/1`` (see docs/solution-format.md)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Annotated, Any, Literal, Self
+
+import numpy as np
+from annotated_types import Len
+from numpy.typing import ArrayLike, NDArray
+from pydantic import (
+    AllowInfNan,
+    BaseModel,
+    ConfigDict,
+    Discriminator,
+    Field,
+    Strict,
+    StringConstraints,
+    Tag,
+    model_validator,
+)
+from pydantic_core import PydanticCustomError
+
+from taskc.robot.trajectory import JointTrajectory
+
+FORMAT = "taskc.solution/1"
+"""The value of the ``format`` key of every file this module reads and writes."""
+
+FloatArray = NDArray[np.float64]
+
+Number = Annotated[float, Strict(), AllowInfNan(False)]
+NonNegative = Annotated[Number, Field(ge=0.0)]
+Count = Annotated[int, Strict(), Field(ge=0)]
+Name = Annotated[str, Strict(), StringConstraints(min_length=1)]
+Text = Annotated[str, Strict()]
+NamePair = Annotated[list[Name], Len(2, 2)]
+Vector3 = Annotated[list[Number], Len(3, 3)]
+Quaternion = Annotated[list[Number], Len(4, 4)]
+
+TRAJECTORY_TAG = "trajectory segment"
+SCENE_CHANGE_TAG = "scene-change segment"
+UNION_TAGS = frozenset({TRAJECTORY_TAG, SCENE_CHANGE_TAG})
+"""Names pydantic puts into error locations for the segment union; not keys of the file."""
+
+
+def located_error(message: str, at: str | None = None) -> PydanticCustomError:
+    """A validation error with a user-facing message, optionally at a sub-path of the model.
+
+    Args:
+        message: The whole message.
+        at: A path below the model being validated, e.g. ``points[3].velocities``.
+
+    Returns:
+        The error to raise; ``read_solution_file`` appends ``at`` to the location.
+    """
+    context: dict[str, Any] = {"message": message}
+    if at is not None:
+        context["at"] = at
+    return PydanticCustomError("taskc", "{message}", context)
+
+
+class FileModel(BaseModel):
+    """Base of the solution-file models: unknown keys are errors, values are immutable."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+
+def _floats(values: ArrayLike) -> list[float]:
+    return [float(v) for v in np.asarray(values, dtype=float).reshape(-1)]
+
+
+class RobotReference(FileModel):
+    """The robot a file was planned for."""
+
+    name: Name = Field(description="The robot's name; a bundled robot when 'config' is absent.")
+    config: Text | None = Field(
+        default=None,
+        description="Path of the robot config (.yaml); relative paths are relative to the file.",
+    )
+    urdf: Text | None = Field(default=None, description="The URDF used (informational).")
+    srdf: Text | None = Field(default=None, description="The SRDF used (informational).")
+
+
+class StartState(FileModel):
+    """The robot state every solution starts from."""
+
+    positions: list[Number] = Field(description="One value per entry of the file's joint_names.")
+
+    @classmethod
+    def from_array(cls, positions: ArrayLike) -> StartState:
+        """From a state vector."""
+        return cls(positions=_floats(positions))
+
+
+class TrajectoryPoint(FileModel):
+    """One waypoint of a timed trajectory (ROS JointTrajectoryPoint conventions)."""
+
+    t: NonNegative = Field(description="Seconds from the start of the segment.")
+    positions: list[Number] = Field(description="rad (m for prismatic joints), per joint.")
+    velocities: list[Number] | None = Field(default=None, description="rad/s (m/s), per joint.")
+    accelerations: list[Number] | None = Field(
+        default=None, description="rad/s² (m/s²), per joint."
+    )
+
+
+class TrajectorySegment(FileModel):
+    """A motion of some joints: the sub-trajectory of one stage."""
+
+    stage: Name = Field(description="Path of the stage that made it, e.g. 'pick object/lift'.")
+    cost: Number = Field(default=0.0, description="The stage's cost of this sub-trajectory.")
+    comment: Text = Field(default="", description="The stage's comment.")
+    joint_names: list[Name] = Field(min_length=1, description="The joints moved, column order.")
+    points: list[TrajectoryPoint] = Field(min_length=1, description="Waypoints, in time order.")
+
+    @model_validator(mode="after")
+    def _sizes(self) -> Self:
+        if len(set(self.joint_names)) != len(self.joint_names):
+            raise located_error("joint names must be unique", at="joint_names")
+        dof = len(self.joint_names)
+        for i, point in enumerate(self.points):
+            for key in ("positions", "velocities", "accelerations"):
+                values = getattr(point, key)
+                if values is not None and len(values) != dof:
+                    raise located_error(
+                        f"{len(values)} values for {dof} joints", at=f"points[{i}].{key}"
+                    )
+        return self
+
+    @classmethod
+    def from_arrays(
+        cls,
+        stage: str,
+        joint_names: Sequence[str],
+        times: ArrayLike,
+        positions: ArrayLike,
+        velocities: ArrayLike | None = None,
+        accelerations: ArrayLike | None = None,
+        *,
+        cost: float = 0.0,
+        comment: str = "",
+    ) -> TrajectorySegment:
+        """From arrays: ``times`` ``(N,)``, the others ``(N, len(joint_names))``."""
+        t = np.asarray(times, dtype=float).reshape(-1)
+        q = np.asarray(positions, dtype=float).reshape(len(t), -1)
+        v = None if velocities is None else np.asarray(velocities, dtype=float).reshape(q.shape)
+        a = None if accelerations is None else np.asarray(accelerations, dtype=float)
+        a = None if a is None else a.reshape(q.shape)
+        points = [
+            TrajectoryPoint(
+                t=float(t[i]),
+                positions=_floats(q[i]),
+                velocities=None if v is None else _floats(v[i]),
+                accelerations=None if a is None else _floats(a[i]),
+            )
+            for i in range(len(t))
+        ]
+        return cls(
+            stage=stage,
+            cost=float(cost),
+            comment=comment,
+            joint_names=list(joint_names),
+            points=points,
+        )
+
+    @classmethod
+    def from_trajectory(
+        cls, stage: str, trajectory: JointTrajectory, *, cost: float = 0.0, comment: str = ""
+    ) -> TrajectorySegment:
+        """From a timed :class:`~taskc.robot.trajectory.JointTrajectory`.
+
+        Raises:
+            ValueError: The trajectory is not time-parameterized.
+        """
+        if trajectory.times is None:
+            raise ValueError(f"stage '{stage}': the trajectory is not time-parameterized")
+        return cls.from_arrays(
+            stage,
+            trajectory.joint_names,
+            trajectory.times,
+            trajectory.positions,
+            trajectory.velocities,
+            trajectory.accelerations,
+            cost=cost,
+            comment=comment,
+        )
+
+    @property
+    def duration(self) -> float:
+        """Seconds: the time of the last point."""
+        return self.points[-1].t
+
+    def times(self) -> FloatArray:
+        """Point times, shape ``(N,)``."""
+        return np.array([p.t for p in self.points], dtype=float)
+
+    def positions(self) -> FloatArray:
+        """Positions, shape ``(N, len(joint_names))``."""
+        return np.array([p.positions for p in self.points], dtype=float)
+
+    def velocities(self) -> FloatArray | None:
+        """Velocities ``(N, dof)``, or None unless every point has them."""
+        if any(p.velocities is None for p in self.points):
+            return None
+        return np.array([p.velocities for p in self.points], dtype=float)
+
+    def accelerations(self) -> FloatArray | None:
+        """Accelerations ``(N, dof)``, or None unless every point has them."""
+        if any(p.accelerations is None for p in self.points):
+            return None
+        return np.array([p.accelerations for p in self.points], dtype=float)
+
+    def to_trajectory(self) -> JointTrajectory:
+        """As a timed :class:`~taskc.robot.trajectory.JointTrajectory`."""
+        return JointTrajectory(
+            tuple(self.joint_names),
+            self.positions(),
+            self.times(),
+            self.velocities(),
+            self.accelerations(),
+        )
+
+
+class PoseData(FileModel):
+    """A pose ``{frame, xyz, quat}`` or ``{frame, xyz, rpy}`` (m, rad)."""
+
+    frame: Name = Field(default="world", description="Reference frame: world, a link, an object.")
+    xyz: Vector3 = Field(default=[0.0, 0.0, 0.0], description="Translation in m.")
+    quat: Quaternion | None = Field(default=None, description="Rotation [x, y, z, w].")
+    rpy: Vector3 | None = Field(default=None, description="Rotation [roll, pitch, yaw] in rad.")
+
+    @model_validator(mode="after")
+    def _one_rotation(self) -> Self:
+        if self.quat is not None and self.rpy is not None:
+            raise located_error("give the rotation as rpy or as quat, not both", at="quat")
+        return self
+
+
+SceneChangeKind = Literal[
+    "attach",
+    "detach",
+    "allow_collisions",
+    "forbid_collisions",
+    "add_object",
+    "remove_object",
+    "move_object",
+]
+CHANGE_KINDS: tuple[SceneChangeKind, ...] = (
+    "attach",
+    "detach",
+    "allow_collisions",
+    "forbid_collisions",
+    "add_object",
+    "remove_object",
+    "move_object",
+)
+
+
+class SceneChange(FileModel):
+    """One edit of the planning scene; exactly one of the operation keys is given."""
+
+    attach: Name | None = Field(default=None, description="Attach this world object ...")
+    link: Name | None = Field(default=None, description="... to this robot link.")
+    touch_links: list[Name] | None = Field(
+        default=None, description="Links allowed to touch the attached object (besides 'link')."
+    )
+    detach: Name | None = Field(default=None, description="Detach this object: it stays put.")
+    pose: PoseData | None = Field(
+        default=None,
+        description="With attach or detach: the object's pose as the planner had it, which "
+        "the check compares with the replayed one.",
+    )
+    allow_collisions: list[NamePair] | None = Field(
+        default=None, description="Name pairs (links, objects, '*') allowed to touch."
+    )
+    forbid_collisions: list[NamePair] | None = Field(
+        default=None, description="Name pairs (links, objects, '*') no longer allowed to touch."
+    )
+    add_object: dict[Name, dict[str, Any]] | None = Field(
+        default=None, description="Objects added to the world: {name: object entry}."
+    )
+    remove_object: Name | None = Field(default=None, description="A world object removed.")
+    move_object: dict[Name, PoseData] | None = Field(
+        default=None, description="World objects moved: {name: pose}."
+    )
+
+    @model_validator(mode="after")
+    def _one_operation(self) -> Self:
+        given = [k for k in CHANGE_KINDS if getattr(self, k) is not None]
+        if len(given) != 1:
+            what = ", ".join(CHANGE_KINDS)
+            if not given:
+                raise located_error(f"a scene change needs one of: {what}")
+            raise located_error(f"one operation per scene change, got {' and '.join(given)}")
+        kind = given[0]
+        if kind == "attach" and self.link is None:
+            raise located_error("attach needs 'link': the robot link that holds the object")
+        if self.link is not None and kind not in ("attach", "detach"):
+            raise located_error("'link' belongs to attach or detach", at="link")
+        if self.touch_links is not None and kind != "attach":
+            raise located_error("'touch_links' belongs to attach", at="touch_links")
+        if self.pose is not None and kind not in ("attach", "detach"):
+            raise located_error("'pose' belongs to attach or detach", at="pose")
+        return self
+
+    @property
+    def kind(self) -> SceneChangeKind:
+        """Which operation this is."""
+        return next(k for k in CHANGE_KINDS if getattr(self, k) is not None)
+
+    @classmethod
+    def attaching(
+        cls,
+        name: str,
+        link: str,
+        touch_links: Iterable[str] = (),
+        pose: PoseData | None = None,
+    ) -> SceneChange:
+        """Attach ``name`` to ``link``; ``pose`` is its world pose as the planner had it."""
+        touch = sorted(set(touch_links) - {link})
+        return cls(attach=name, link=link, touch_links=touch or None, pose=pose)
+
+    @classmethod
+    def detaching(
+        cls, name: str, link: str | None = None, pose: PoseData | None = None
+    ) -> SceneChange:
+        """Detach ``name`` (held by ``link``); ``pose`` is its world pose when released."""
+        return cls(detach=name, link=link, pose=pose)
+
+    @classmethod
+    def allowing(cls, pairs: Iterable[tuple[str, str]]) -> SceneChange:
+        """Allow each pair of names to touch."""
+        return cls(allow_collisions=[[a, b] for a, b in pairs])
+
+    @classmethod
+    def forbidding(cls, pairs: Iterable[tuple[str, str]]) -> SceneChange:
+        """Forbid each pair of names to touch."""
+        return cls(forbid_collisions=[[a, b] for a, b in pairs])
+
+    @classmethod
+    def adding(cls, objects: Mapping[str, Mapping[str, Any]]) -> SceneChange:
+        """Add objects, each given as an object entry (``taskc.scene.serialize.object_to_dict``)."""
+        return cls(add_object={name: dict(entry) for name, entry in objects.items()})
+
+    @classmethod
+    def removing(cls, name: str) -> SceneChange:
+        """Remove a world object."""
+        return cls(remove_object=name)
+
+    @classmethod
+    def moving(cls, poses: Mapping[str, PoseData]) -> SceneChange:
+        """Move world objects to new poses."""
+        return cls(move_object=dict(poses))
+
+
+class SceneChangeSegment(FileModel):
+    """A stage's edit of the scene, taking no time (MTC ``modify_scene``, attach, detach)."""
+
+    stage: Name = Field(description="Path of the stage that made it.")
+    cost: Number = Field(default=0.0, description="The stage's cost.")
+    comment: Text = Field(default="", description="The stage's comment.")
+    scene_change: SceneChange = Field(description="The edit.")
+
+
+def _segment_tag(value: Any) -> str | None:
+    if isinstance(value, TrajectorySegment):
+        return TRAJECTORY_TAG
+    if isinstance(value, SceneChangeSegment):
+        return SCENE_CHANGE_TAG
+    if isinstance(value, Mapping):
+        if "scene_change" in value:
+            return SCENE_CHANGE_TAG
+        if "points" in value or "joint_names" in value:
+            return TRAJECTORY_TAG
+    return None
+
+
+Segment = Annotated[
+    Annotated[TrajectorySegment, Tag(TRAJECTORY_TAG)]
+    | Annotated[SceneChangeSegment, Tag(SCENE_CHANGE_TAG)],
+    Discriminator(
+        _segment_tag,
+        custom_error_type="segment_type",
+        custom_error_message="a segment needs 'joint_names' and 'points' (a trajectory) "
+        "or 'scene_change'",
+    ),
+]
+"""A trajectory segment or a scene-change segment."""
+
+
+class PlannedSolution(FileModel):
+    """One full solution: its segments in execution order."""
+
+    cost: Number = Field(description="Total cost (the ranking key, lowest first).")
+    duration_s: NonNegative = Field(description="Sum of the trajectory segments' durations.")
+    comment: Text = Field(default="", description="A note on the whole solution.")
+    segments: list[Segment] = Field(description="Trajectories and scene changes, in order.")
+
+    @classmethod
+    def from_segments(
+        cls,
+        segments: Sequence[TrajectorySegment | SceneChangeSegment],
+        cost: float | None = None,
+        comment: str = "",
+    ) -> PlannedSolution:
+        """A solution whose duration (and, by default, cost) is the sum of its segments'."""
+        duration = sum(s.duration for s in segments if isinstance(s, TrajectorySegment))
+        total = sum(s.cost for s in segments) if cost is None else cost
+        return cls(
+            cost=float(total), duration_s=float(duration), comment=comment, segments=list(segments)
+        )
+
+
+class StageStatistics(FileModel):
+    """Counts of one stage over the planning run."""
+
+    path: Text = Field(description="Stage path ('' for the root).")
+    solutions: Count = Field(description="Successful solutions it produced.")
+    failures: Count = Field(description="Failed attempts (solutions of infinite cost).")
+    time_s: NonNegative = Field(description="Seconds spent in the stage.")
+
+
+class Statistics(FileModel):
+    """Planning-run statistics (timing fields differ between identical runs)."""
+
+    planning_time_s: NonNegative = Field(description="Wall time of planning, seconds.")
+    stages: list[StageStatistics] = Field(default_factory=list, description="Per stage.")
+
+
+class SolutionDocument(FileModel):
+    """A whole solution file."""
+
+    format: Literal["taskc.solution/1"] = Field(
+        default="taskc.solution/1", description="The format tag."
+    )
+    task: Text = Field(description="The task's name.")
+    seed: Annotated[int, Strict()] | None = Field(default=None, description="Planning seed.")
+    robot: RobotReference = Field(description="The robot.")
+    joint_names: list[Name] = Field(min_length=1, description="The robot's state vector, in order.")
+    scene: dict[str, Any] = Field(
+        default_factory=dict, description="The start scene (objects, attached, collisions)."
+    )
+    start: StartState = Field(description="The start state.")
+    solutions: list[PlannedSolution] = Field(description="Full solutions, best first.")
+    statistics: Statistics | None = Field(default=None, description="Planning statistics.")
+
+    @model_validator(mode="after")
+    def _names(self) -> Self:
+        names = self.joint_names
+        if len(set(names)) != len(names):
+            raise located_error("joint names must be unique", at="joint_names")
+        if len(self.start.positions) != len(names):
+            raise located_error(
+                f"{len(self.start.positions)} values for {len(names)} joints",
+                at="start.positions",
+            )
+        known = set(names)
+        for i, solution in enumerate(self.solutions):
+            for j, segment in enumerate(solution.segments):
+                if not isinstance(segment, TrajectorySegment):
+                    continue
+                for k, joint in enumerate(segment.joint_names):
+                    if joint not in known:
+                        raise located_error(
+                            f"joint '{joint}' is not in the file's joint_names",
+                            at=f"solutions[{i}].segments[{j}].joint_names[{k}]",
+                        )
+        return self
