@@ -1,0 +1,1 @@
+"""Motion solvers: OMPL sampling-based planning and joint-space path helpers."""
