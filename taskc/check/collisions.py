@@ -78,10 +78,10 @@ class CollisionTracker:
         batch = np.ascontiguousarray(states, dtype=float)
         self.checked += len(batch)
         found: list[tuple[float | None, str]] = []
-        # One state at a time on the scene's own broadphase manager, not the batched
-        # pool of are_valid(), whose update intermittently fails (see the report).
+        # Touching (an object resting on a table) is not a collision, as for the
+        # planner's scene stages; penetration beyond the tolerance is.
         for t, q in zip(times, batch, strict=True):
-            pairs = set() if scene.is_valid(q) else set(scene.colliding_pairs(q))
+            pairs = set(scene.penetrating_pairs(q))
             for pair in sorted(pairs - self._active):
                 found.append((t, describe_pair(scene, pair)))
             self._active = pairs

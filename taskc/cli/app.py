@@ -18,9 +18,23 @@ app = typer.Typer(
 
 
 def _register() -> None:
-    from taskc.cli import cmd_robots
+    from taskc.cli import cmd_check, cmd_robots, cmd_schema, cmd_show, cmd_stages, cmd_validate
 
     app.command("robots")(cmd_robots.robots)
+    app.command("validate")(cmd_validate.validate)
+    app.command("show")(cmd_show.show)
+    app.command("schema")(cmd_schema.schema)
+    app.command("stages")(cmd_stages.stages)
+    app.command("check")(cmd_check.check)
+
+    from taskc.cli import cmd_plan
+
+    app.command("plan")(cmd_plan.plan)
+
+    from taskc.cli import cmd_inspect, cmd_view
+
+    app.command("view")(cmd_view.view)
+    app.command("inspect")(cmd_inspect.inspect)
 
 
 _register()

@@ -19,15 +19,16 @@ def validate(
         ),
     ] = False,
 ) -> None:
-    """Check task files: YAML syntax, schema, names and references; every error at once.
+    """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
-    Exit code 0 when every file is valid, 1 otherwise.
+    Every error of every file is reported at once; nothing is planned. Exit code 0
+    when every file is valid, 1 otherwise.
     """
-    from taskc.spec import validate_file
+    from taskc.compiler.validation import validate_task_file
 
     diagnostics = []
     for file in files:
-        diagnostics.extend(validate_file(file))
+        diagnostics.extend(validate_task_file(file))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
         print(json.dumps([d.to_dict() for d in diagnostics], indent=2))

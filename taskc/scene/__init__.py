@@ -67,12 +67,13 @@ from taskc.scene.errors import SceneError
 from taskc.scene.objects import POSE_TOLERANCE, AttachedObject, CollisionObject, same_pose
 from taskc.scene.queries import Clearance, Contact, PairSet
 from taskc.scene.robot_info import WORLD_FRAME
-from taskc.scene.scene import PlanningScene
+from taskc.scene.scene import TOUCH_TOLERANCE, PlanningScene
 from taskc.scene.shapes import Box, Cylinder, Mesh, Shape, Sphere
 from taskc.scene.world import CollisionWorld, RobotLike
 
 __all__ = [
     "POSE_TOLERANCE",
+    "TOUCH_TOLERANCE",
     "WORLD_FRAME",
     "AllowedCollisionMatrix",
     "AttachedObject",

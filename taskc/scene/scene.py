@@ -27,6 +27,14 @@ from taskc.scene.queries import (
 from taskc.scene.robot_info import WORLD_FRAME, robot_info
 from taskc.scene.world import Binding, BoolArray, CollisionWorld, RobotLike
 
+TOUCH_TOLERANCE = 1e-6
+"""Penetration (m) up to which two bodies only touch (see ``PlanningScene.penetrating_pairs``).
+
+An object resting on a table touches it at float precision; MoveIt (FCL) does not
+call that a collision, so MTC's pick demo attaches the object before it allows the
+object–table contact. coal reports such a contact with a depth of ~0.
+"""
+
 
 class PlanningScene:
     """An immutable planning scene: joint state, world and attached objects, ACM.
@@ -336,6 +344,18 @@ class PlanningScene:
             return contacts(self._world, binding, self._state_arg(q))
         except (ValueError, TypeError):
             raise self._bad_state(q) from None
+
+    def penetrating_pairs(
+        self, q: FloatArray | None = None, tolerance: float = TOUCH_TOLERANCE
+    ) -> list[tuple[str, str]]:
+        """The colliding pairs that penetrate by more than ``tolerance`` (m), sorted.
+
+        Bodies that only touch (an object resting on a table, at float precision)
+        are not in collision by this measure, as MoveIt's FCL check has it.
+        """
+        if self.is_valid(q):
+            return []
+        return sorted({c.pair for c in self.contacts(q) if c.depth > tolerance})
 
     def min_distance(self, q: FloatArray | None = None, include: PairSet = "all") -> Clearance:
         """The closest checked pair and its distance (negative or 0 when colliding).

@@ -8,7 +8,7 @@ from annotated_types import Len
 from pydantic import Field, model_validator
 
 from taskc.spec.fields import Name, Positive, SpecModel, Vec3, length, spec_error
-from taskc.spec.geometry import Pose
+from taskc.spec.geometry import Pose, Transform
 
 SHAPES = ("box", "cylinder", "sphere", "mesh")
 """The shape keys of a scene object; each object has exactly one."""
@@ -51,10 +51,10 @@ class SceneObject(SpecModel):
     pose: Pose = Field(
         default_factory=Pose, description="Pose of the shape's centre (default: world origin)."
     )
-    subframes: dict[Name, Pose] = Field(
+    subframes: dict[Name, Transform] = Field(
         default_factory=dict,
         description="Named frames on the object (poses relative to the object), usable "
-        "as 'object/subframe'.",
+        "as 'object/subframe' ({xyz, rpy|quat}; no frame: always the object).",
     )
 
     @model_validator(mode="after")

@@ -451,6 +451,16 @@ def _sample_output(
     return JointTrajectory(joint_names, q, times, qd, qdd)
 
 
+def preload() -> None:
+    """Import toppra (and the scipy parts it needs) now rather than at the first timing.
+
+    The import takes about 0.5 s. The compiler calls this while it builds a
+    task, so that the time goes to setting up, not to the first planned motion
+    (and so not to the task's planning time).
+    """
+    _import_toppra()
+
+
 def _import_toppra() -> tuple[Any, Any, Any]:
     """Import toppra without matplotlib.pyplot, which it only needs for plotting.
 

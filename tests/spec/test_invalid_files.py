@@ -14,8 +14,8 @@ import pytest
 from typer.testing import CliRunner
 
 from taskc.cli.app import app
+from taskc.compiler.validation import validate_task_file as validate_file
 from taskc.errors import Diagnostic
-from taskc.spec import validate_file
 
 INVALID = Path(__file__).parent / "invalid"
 FILES = sorted(INVALID.glob("*.yaml"))

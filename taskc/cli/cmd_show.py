@@ -1,0 +1,61 @@
+"""``taskc show FILE``: the stage tree with its resolved interface arrows (the paper's Fig. 3)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+
+def render(res: Any, node: Any, prefix: str = "", last: bool = True, top: bool = True) -> list[str]:
+    """The lines of ``node``'s subtree: guides, arrow and name, then the stage type.
+
+    Args:
+        res: The :class:`~taskc.compiler.interfaces.Resolution`.
+        node: The :class:`~taskc.compiler.tree.Node` to draw.
+        prefix: The guides drawn left of this node's children.
+        last: Whether the node is its parent's last child.
+        top: Whether the node is the root.
+
+    Returns:
+        One line per stage, the tree and the type separated by a tab (see :func:`align`).
+    """
+    guide = "" if top else ("└─ " if last else "├─ ")
+    lines = [f"{prefix}{guide}{res.arrow(node)} {node.name}\t{node.template or node.type}"]
+    inner = prefix if top else prefix + ("   " if last else "│  ")
+    for i, child in enumerate(node.children):
+        lines.extend(render(res, child, inner, i == len(node.children) - 1, False))
+    return lines
+
+
+def align(lines: list[str]) -> list[str]:
+    """Pad the tree column so that the stage types form a column."""
+    width = max(len(line.partition("\t")[0]) for line in lines) + 2
+    return [f"{tree:<{width}}{kind}" for tree, _, kind in (ln.partition("\t") for ln in lines)]
+
+
+def show(
+    file: Annotated[Path, typer.Argument(help="The task file.", show_default=False)],
+) -> None:
+    """Print the stage tree with resolved interfaces: ↕ generator, ↓ forward, ↑ backward, ⤓ connect.
+
+    Nothing is planned and no robot is loaded for the tree. Exit code 1, with every
+    diagnostic, when the file is invalid.
+    """
+    from taskc.compiler.interfaces import resolve
+    from taskc.compiler.tree import expand
+    from taskc.compiler.validation import validate_task_file
+    from taskc.spec import load_task
+
+    diagnostics = validate_task_file(file)
+    for d in diagnostics:
+        print(str(d), file=sys.stderr)
+    if any(d.severity == "error" for d in diagnostics):
+        raise typer.Exit(1)
+    loaded = load_task(file)
+    res = resolve(expand(loaded.spec))
+    for line in align(render(res, res.root)):
+        print(line)
+    print(f"\ninterfaces: {res.sequence(res.root)}")

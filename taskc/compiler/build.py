@@ -1,0 +1,259 @@
+"""The compiler: a loaded task file to a core ``Task`` of real stages, ready to plan.
+
+It walks the expanded tree (:mod:`taskc.compiler.tree`), so templates are
+instances of their stages and ``pick``/``place``/``simple_grasp``/
+``simple_ungrasp`` are MTC's subtrees. Stage classes are imported lazily from
+the registry's ``implementation`` paths and built as ``Cls(name, **keys)`` with
+Python values. Properties of ``properties:`` are set on the containers, every
+container passes the inheritable ones down (MTC ``exposeTo`` +
+``configureInitFrom(PARENT)``), and stages that read them inherit them at
+``init``. Planners under ``planners:`` are instantiated once and shared.
+"""
+
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass, field
+from typing import Any
+
+from taskc.compiler import convert
+from taskc.compiler.monitors import MonitorError, generated_value, resolve_monitor
+from taskc.compiler.robot_names import config_path
+from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
+from taskc.core.container import ContainerBase
+from taskc.core.flags import Direction
+from taskc.core.stage import Stage
+from taskc.core.task import Task
+from taskc.errors import ConfigError
+from taskc.spec import registry
+from taskc.spec.planners import PLANNER_KINDS
+from taskc.spec.properties import INHERITABLE
+from taskc.spec.validate import LoadedTask
+
+_TEMPLATE_CLASSES = {
+    "pick": "taskc.stages.pick:Pick",
+    "place": "taskc.stages.pick:Place",
+    "simple_grasp": "taskc.stages.simple_grasp:SimpleGrasp",
+    "simple_ungrasp": "taskc.stages.simple_grasp:SimpleUnGrasp",
+}
+
+
+@dataclass
+class CompiledTask:
+    """A task file compiled to a stage tree.
+
+    Attributes:
+        task: The core task (``task.robot`` is set, for the stages' init checks).
+        robot: The robot model.
+        start_scene: The start scene: the task's scene at its ``start`` state.
+        solvers: The shared solvers of ``planners:``, by name.
+        root: The expanded tree the stages were built from.
+        stages: The stage built for each node, by ``id(node)``.
+    """
+
+    task: Task
+    robot: Any
+    start_scene: Any
+    solvers: dict[str, Any]
+    root: Node
+    stages: dict[int, Stage] = field(default_factory=dict)
+
+    def stage_of(self, node: Node) -> Stage:
+        """The stage built for ``node``."""
+        return self.stages[id(node)]
+
+
+def _import(path: str) -> Any:
+    module, _, name = path.partition(":")
+    return getattr(importlib.import_module(module), name)
+
+
+def _kind(data: dict[str, Any]) -> str:
+    return next(k for k in PLANNER_KINDS if k in data)
+
+
+class Builder:
+    """Builds the stages of one task; see :func:`compile_task`."""
+
+    def __init__(self, loaded: LoadedTask) -> None:
+        from taskc.robot import load_robot
+        from taskc.scene.serialize import scene_from_dict
+
+        self.loaded = loaded
+        spec = loaded.spec
+        self.robot = load_robot(config_path(spec.robot, loaded.directory or "."))
+        q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
+        self.start_scene = scene_from_dict(
+            self.robot, convert.plain(spec.scene), q, base_dir=loaded.directory or "."
+        )
+        self.solvers: dict[str, Any] = {}
+        for name in spec.planners:
+            self.named_solver(name, ())
+
+    # -- planners -------------------------------------------------------------------
+    def named_solver(self, name: str, trail: tuple[str, ...]) -> Any:
+        """The shared solver of ``planners: NAME`` (built on first use, multi after its parts)."""
+        from taskc.solvers.factory import make_solver
+
+        if name in self.solvers:
+            return self.solvers[name]
+        data = convert.plain(self.loaded.spec.planners[name])
+        kind = _kind(data)
+        if kind == "multi":
+            for part in data["multi"]:
+                if part not in trail:
+                    self.named_solver(part, (*trail, name))
+        self.solvers[name] = make_solver(kind, data, self.solvers)
+        return self.solvers[name]
+
+    def solver(self, ref: Any) -> Any:
+        """A stage's planner: a shared named one, or a new inline one."""
+        from taskc.solvers.factory import make_solver
+
+        if isinstance(ref, str):
+            return self.named_solver(ref, ())
+        data = convert.plain(ref)
+        return make_solver(_kind(data), data, self.solvers)
+
+    # -- values ---------------------------------------------------------------------
+    def resolve(self, node: Node, value: Any) -> Any:
+        """Replace the template markers in a synthesized parameter by their values."""
+        if isinstance(value, Inherited):
+            return node.lookup(value.name)
+        if isinstance(value, EefGroup):
+            eef = node.lookup("eef")
+            if eef is None:
+                raise ConfigError(f"'{node.path}': the template needs 'eef' (set it or inherit it)")
+            return getattr(self.robot.end_effector(eef), value.attribute)
+        if isinstance(value, Generated):
+            template = node.parent
+            found = generated_value(self.root, template, value.name) if template else None
+            if found is None:
+                raise ConfigError(f"'{node.path}': set '{value.name}' on the pose generator")
+            return convert.state(found)
+        if isinstance(value, dict):
+            return {k: self.resolve(node, v) for k, v in value.items()}
+        return value
+
+    def value(self, node: Node, key: str, value: Any) -> Any:
+        """One stage key as its constructor takes it."""
+        value = self.resolve(node, value)
+        if key == "planner":
+            return self.solver(value)
+        if key == "planners":
+            return {group: self.solver(ref) for group, ref in value.items()}
+        if key == "cost":
+            return convert.cost(value, self.robot)
+        if key in ("ik_frame", "eef_frame"):
+            return convert.ik_frame(value)
+        if key == "goal":
+            return convert.goal(value)
+        if key in ("pose", "target_pose"):
+            return convert.frame_pose(value)
+        if key in ("state", "default_pose", "pregrasp", "grasp"):
+            return convert.state(value)
+        if key in ("path_constraints", "constraints"):
+            return convert.constraints(value)
+        if key == "direction":
+            if node.type == "move_relative":
+                return convert.motion(value)
+            if node.type == "fix_collision_objects":
+                return tuple(value)  # the push vector, not a propagation direction
+            return Direction(value)
+        if key == "propagate":
+            return Direction(value)
+        if key == "scene":
+            from taskc.scene.serialize import scene_from_dict
+
+            return scene_from_dict(self.robot, convert.plain(value))
+        if key == "add":
+            from taskc.scene.serialize import object_from_dict
+
+            return {
+                n: object_from_dict(self.start_scene, n, convert.plain(o)) for n, o in value.items()
+            }
+        if key == "move":
+            return {n: convert.frame_pose(p) for n, p in value.items()}
+        if key == "waypoints":
+            return [convert.se3(w) for w in value]
+        if key == "sample":
+            return [convert.plain(s) for s in value]
+        if key == "monitor":
+            try:
+                return resolve_monitor(self.root, node, value).path
+            except MonitorError as error:
+                raise ConfigError(f"{node.path}: {error}") from None
+        if isinstance(value, tuple):
+            return list(value)
+        return value
+
+    # -- stages ---------------------------------------------------------------------
+    def build(self, node: Node) -> Stage:
+        """The stage of ``node`` and, for containers, its children."""
+        kwargs = {key: self.value(node, key, v) for key, v in node.params.items()}
+        if node.type == "current_state":
+            kwargs.setdefault("scene", self.start_scene)
+        if node.type == "fixed_state":
+            kwargs.setdefault("scene", self.start_scene)
+        if node.template is not None:
+            cls = _import(_TEMPLATE_CLASSES[node.template])
+        else:
+            implementation = registry.get(node.type).implementation
+            assert implementation is not None
+            cls = _import(implementation)
+        children = [self.build(child) for child in node.children]
+        if node.role == "wrapper":
+            stage = cls(node.name, children[0], **kwargs)
+        elif node.children:
+            stage = cls(node.name, children, **kwargs)
+        else:
+            stage = cls(node.name, **kwargs)
+        self.stages[id(node)] = stage
+        if isinstance(stage, ContainerBase):
+            self.container_properties(node, stage)
+        return stage
+
+    def container_properties(self, node: Node, stage: ContainerBase) -> None:
+        """Pass the inheritable properties down; set the ones this node defines."""
+        props = stage.properties
+        for name in INHERITABLE:
+            if name not in props:
+                props.declare(name)
+                props.configure_init_from("parent", [name])
+        for name, value in node.properties.items():
+            props.set(name, self.value(node, name, value))
+
+    def compile(self, seed: int) -> CompiledTask:
+        """Build the whole task."""
+        spec = self.loaded.spec
+        self.root = expand(spec)
+        self.stages: dict[int, Stage] = {}
+        children = [self.build(child) for child in self.root.children]
+        task = Task(spec.task, children, seed=seed, pruning=spec.pruning, timeout=spec.timeout)
+        self.stages[id(self.root)] = task.root
+        self.container_properties(self.root, task.root)
+        task.robot = self.robot  # type: ignore[attr-defined]
+        from taskc.timing.toppra_timing import preload
+
+        preload()  # toppra's import (~0.5 s) belongs to setting up, not to planning
+        return CompiledTask(
+            task, self.robot, self.start_scene, self.solvers, self.root, self.stages
+        )
+
+
+def compile_task(loaded: LoadedTask, *, seed: int | None = None) -> CompiledTask:
+    """Compile a schema-valid task file to a stage tree (run full validation first).
+
+    Args:
+        loaded: The task, from :func:`taskc.spec.load_task`.
+        seed: The task's random seed (default: the file's ``seed``).
+
+    Returns:
+        The compiled task; ``compiled.task.init()`` resolves it, ``plan()`` plans.
+
+    Raises:
+        ConfigError: A value the checks cannot see statically is missing (e.g. a
+            template without an end effector).
+        RobotConfigError: The robot cannot be loaded.
+    """
+    return Builder(loaded).compile(loaded.spec.seed if seed is None else seed)

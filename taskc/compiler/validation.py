@@ -1,0 +1,30 @@
+"""Full validation of task files: schema and spec checks, robot names, monitors, interfaces."""
+
+from __future__ import annotations
+
+import os
+
+from taskc.errors import Diagnostic
+from taskc.spec.validate import Check, registered_checks, validate_file
+
+
+def all_checks() -> list[Check]:
+    """The spec layer's registered checks, then the robot, monitor and interface checks."""
+    from taskc.compiler.checks import check_robot_names
+    from taskc.compiler.interfaces import check_interfaces
+    from taskc.compiler.monitors import check_monitors
+
+    return [*registered_checks(), check_robot_names, check_monitors, check_interfaces]
+
+
+def validate_task_file(path: str | os.PathLike[str], text: str | None = None) -> list[Diagnostic]:
+    """Every problem of a task file, as ``taskc validate`` reports them, in file order.
+
+    Args:
+        path: The task file.
+        text: Its content, when it is not read from disk.
+
+    Returns:
+        The diagnostics; no error means the file is valid and compiles.
+    """
+    return validate_file(path, text, checks=all_checks())

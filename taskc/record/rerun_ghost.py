@@ -1,0 +1,167 @@
+"""The end effector drawn at an IK target: meshes once, one pose and tint per attempt.
+
+MTC draws the end effector semi-transparent at every IK target, tinted red when
+IK failed. Here its visual meshes are logged once (static) in their own frames
+below ``ik_ghost``; per ``attempt`` entry only that frame's transform (scaled to
+zero when the attempt has no IK target) and the tint are sent. Imported only by
+the recorder.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pinocchio as pin
+import rerun as rr
+from numpy.typing import NDArray
+
+from taskc.record.rerun_markers import parse_pose
+from taskc.record.rerun_robot import WORLD_FRAME
+
+if TYPE_CHECKING:
+    from taskc.robot.model import EndEffector, RobotModel
+
+FloatArray = NDArray[np.float64]
+
+GHOST_ENTITY = "ik_ghost"
+"""Entity prefix of the end-effector meshes drawn at IK targets."""
+GHOST_FRAME = "ik_ghost"
+"""Named frame of the ghost's mounting link (the end effector's parent link)."""
+FAILED_TINT = (255, 60, 60, 110)
+REACHED_TINT = (80, 200, 255, 90)
+
+_MEDIA = {".dae": "model/vnd.collada+xml", ".stl": "model/stl", ".obj": "model/obj"}
+_MEDIA.update({".glb": "model/gltf-binary", ".gltf": "model/gltf+json"})
+
+
+def _xyzquat(pose: pin.SE3) -> list[float]:
+    return [float(v) for v in pin.SE3ToXYZQUAT(pose)]
+
+
+def _se3(value: Any) -> pin.SE3 | None:
+    parsed = parse_pose(value)
+    if parsed is None:
+        return None
+    xyz, rotation = parsed
+    return pin.SE3(rotation, xyz)
+
+
+class EefGhost:
+    """An end effector's meshes, posed at IK targets on the ``attempt`` timeline.
+
+    Args:
+        rec: The recording.
+        robot: The robot.
+        q: The state whose finger positions the ghost shows.
+        eef: The end effector (default: the robot's first).
+    """
+
+    def __init__(
+        self, rec: rr.RecordingStream, robot: RobotModel, q: FloatArray, eef: EndEffector | None
+    ) -> None:
+        self.rec = rec
+        self.robot = robot
+        self.q = q
+        self.eef = eef
+        self.meshes: list[str] = []
+        if eef is not None:
+            self._log_meshes(eef)
+
+    @classmethod
+    def for_robot(cls, rec: rr.RecordingStream, robot: RobotModel, q: FloatArray) -> EefGhost:
+        """The ghost of the robot's first end effector (drawing nothing if it has none)."""
+        eef = next(iter(robot.end_effectors.values()), None)
+        return cls(rec, robot, q, eef)
+
+    def _log_meshes(self, eef: EndEffector) -> None:
+        model, visual = self.robot.model, self.robot.visual_model
+        data, vdata = model.createData(), visual.createData()
+        pin.forwardKinematics(model, data, self.q)
+        pin.updateFramePlacements(model, data)
+        pin.updateGeometryPlacements(model, data, visual, vdata)
+        mount = data.oMf[model.getFrameId(eef.parent_link)]
+        links = set(eef.links) | {eef.parent_link}
+        for i, geom in enumerate(visual.geometryObjects):
+            link = model.frames[geom.parentFrame].name
+            path = Path(geom.meshPath) if geom.meshPath else None
+            if link not in links or path is None or path.suffix.lower() not in _MEDIA:
+                continue
+            if not path.is_file() or not np.allclose(geom.meshScale, 1.0):
+                continue
+            frame = f"{GHOST_FRAME}/{i}"
+            relative = mount.actInv(vdata.oMg[i])
+            xyzquat = _xyzquat(relative)
+            self.rec.log(
+                f"{GHOST_ENTITY}/frames/{i}",
+                rr.Transform3D(
+                    translation=xyzquat[:3],
+                    quaternion=rr.Quaternion(xyzw=xyzquat[3:]),
+                    parent_frame=GHOST_FRAME,
+                    child_frame=frame,
+                ),
+                static=True,
+            )
+            entity = f"{GHOST_ENTITY}/{rr.escape_entity_path_part(geom.name)}"
+            media = _MEDIA[path.suffix.lower()]
+            self.rec.log(
+                entity,
+                rr.Asset3D(contents=path.read_bytes(), media_type=media),
+                rr.CoordinateFrame(frame),
+                static=True,
+            )
+            self.meshes.append(entity)
+
+    def mount_pose(
+        self, data: Mapping[str, Any], reached: FloatArray | None = None
+    ) -> pin.SE3 | None:
+        """World pose of the ghost's mounting link for an IK-target marker, or None.
+
+        The marker's ``pose`` is the target of its IK frame: ``ik_frame`` (or
+        ``link``) names the frame's link, ``offset`` its pose in that link; by
+        default the IK frame is the end effector's parent link. Without an
+        ``offset`` the pose is taken as the link's own.
+
+        Args:
+            data: The marker's payload.
+            reached: The robot state IK reached, if it succeeded: the mount is
+                then where the state puts it.
+        """
+        if self.eef is None:
+            return None
+        if reached is not None:
+            return self.robot.fk(reached, self.eef.parent_link)
+        target = _se3(data.get("pose", data))
+        if target is None:
+            return None
+        ik = data.get("ik_frame")
+        link = data.get("link", ik.get("link") if isinstance(ik, Mapping) else ik)
+        offset = _se3(data.get("offset", ik.get("offset") if isinstance(ik, Mapping) else None))
+        frame_pose = target * offset.inverse() if offset is not None else target
+        if isinstance(link, str) and link in self.robot.frames and link != self.eef.parent_link:
+            mount = self.robot.fk(self.q, self.eef.parent_link)
+            in_mount = mount.actInv(self.robot.fk(self.q, link))
+            return frame_pose * in_mount.inverse()
+        return frame_pose
+
+    def send(self, indices: list[int], poses: list[pin.SE3 | None], failed: list[bool]) -> None:
+        """Pose (or hide) the ghost at each ``attempt`` index; tint it by outcome."""
+        if not self.meshes or not indices:
+            return
+        time = rr.TimeColumn("attempt", sequence=indices)
+        rows = [_xyzquat(p) if p is not None else [0, 0, 0, 0, 0, 0, 1] for p in poses]
+        table = np.asarray(rows, dtype=float)
+        shown = np.array([p is not None for p in poses], dtype=float)
+        columns = rr.Transform3D.columns(
+            translation=table[:, :3],
+            quaternion=table[:, 3:],
+            scale=np.repeat(shown[:, None], 3, axis=1),
+            parent_frame=[WORLD_FRAME] * len(rows),
+            child_frame=[GHOST_FRAME] * len(rows),
+        )
+        self.rec.send_columns(f"{GHOST_ENTITY}/mount", [time], columns)
+        tints = [FAILED_TINT if f else REACHED_TINT for f in failed]
+        for entity in self.meshes:
+            self.rec.send_columns(entity, [time], rr.Asset3D.columns(albedo_factor=tints))

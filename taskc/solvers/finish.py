@@ -1,0 +1,233 @@
+"""Turn a solver's geometric path into a result: TOPPRA timing, then the dense re-check.
+
+Shared by every solver, so that no trajectory leaves ``taskc.solvers`` untimed
+or unchecked. TOPPRA times a spline that may leave the planner's polyline by
+up to ``path_tolerance``; the returned trajectory samples that spline (its
+waypoints at most ``max_waypoint_step`` apart, with the profile's velocities
+and accelerations), and it is this trajectory, read as the polyline through
+its waypoints, that the dense re-check accepts. When the check fails but the
+planner's own polyline is valid, the path is timed again with a ten times
+tighter tolerance (twice at most) before giving up.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from taskc.robot.model import RobotModel
+from taskc.robot.trajectory import JointTrajectory
+from taskc.scene import PlanningScene
+from taskc.solvers.base import (
+    FloatArray,
+    IntArray,
+    PlannerSettings,
+    SolverMarker,
+    SolverResult,
+    expand_positions,
+)
+from taskc.solvers.dense_check import DenseCheck, StateProblem, check_states, check_trajectory
+from taskc.timing import TimingResult, time_parameterize
+
+#: Default largest deviation (rad or m, any joint) of the timed spline from the path.
+PATH_TOLERANCE = 0.01
+
+#: Default largest joint step (rad or m) between the waypoints of a returned trajectory.
+MAX_WAYPOINT_STEP = 0.05
+
+#: Rounds of :func:`resample` (each splits the intervals that are still too long).
+RESAMPLE_ROUNDS = 6
+
+#: Tighter tolerances tried when the timed trajectory fails the dense re-check.
+RETRY_FACTORS = (0.1, 0.01)
+
+
+def finish_path(
+    scene: PlanningScene,
+    group: str,
+    path: FloatArray,
+    settings: PlannerSettings,
+    t_start: float,
+    *,
+    success: bool = True,
+    comment: str = "",
+    fraction: float = 1.0,
+    path_tolerance: float = PATH_TOLERANCE,
+    markers: tuple[SolverMarker, ...] = (),
+    extra: StateProblem | None = None,
+    max_waypoint_step: float = MAX_WAYPOINT_STEP,
+) -> SolverResult:
+    """Time ``path`` (group positions ``(N, dof)``) and re-check it densely in ``scene``.
+
+    Args:
+        scene: The start scene; ``path[0]`` must be its group state.
+        group: The planning group (the path's columns are its joints).
+        path: The geometric path.
+        settings: Scaling factors and the dense-check step.
+        t_start: ``time.perf_counter()`` at the start of the request.
+        success: Whether the request was met (False for a partial path, which
+            is still timed and checked so that it can be shown).
+        comment: The result's comment when nothing goes wrong.
+        fraction: The achieved fraction to report.
+        path_tolerance: Largest joint deviation of the timed spline from ``path``.
+        markers: Markers to report.
+        extra: A further test of every densely checked full state (path constraints).
+        max_waypoint_step: Largest joint step (rad or m) between output waypoints.
+
+    Returns:
+        The result; a failure with the reason when timing or the check fails.
+    """
+    robot = scene.robot
+    assert isinstance(robot, RobotModel)
+    spec = robot.group(group)
+    idx = np.asarray(spec.joint_indices)
+    path = np.atleast_2d(np.asarray(path, dtype=float))
+    traj = JointTrajectory(spec.joint_names, path)
+    start_state = np.array(scene.q, dtype=float)
+
+    def result(
+        ok: bool,
+        trajectory: JointTrajectory | None,
+        text: str,
+        achieved: float,
+        shown: tuple[SolverMarker, ...],
+    ) -> SolverResult:
+        return SolverResult(
+            success=ok,
+            trajectory=trajectory,
+            comment=text,
+            group=group,
+            joint_indices=idx,
+            start_state=start_state,
+            fraction=achieved,
+            markers=shown,
+            planning_time_s=time.perf_counter() - t_start,
+        )
+
+    polyline: DenseCheck | None = None
+    check: DenseCheck | None = None
+    for factor in (1.0, *RETRY_FACTORS):
+        timing = _time(robot, traj, idx, settings, path_tolerance * factor)
+        if not timing.success:
+            return result(
+                False, None, f"time parameterization failed: {timing.comment}", 0.0, markers
+            )
+        timed = resample(timing, max_waypoint_step)
+        check = check_trajectory(
+            scene,
+            timed.positions,
+            idx,
+            times=timed.times,
+            max_link_step=settings.max_link_step,
+            extra=extra,
+        )
+        if check.ok:
+            return result(success, timed, comment, fraction, markers)
+        if polyline is None:
+            polyline = check_states(
+                scene,
+                expand_positions(scene.q, idx, path),
+                max_link_step=settings.max_link_step,
+                extra=extra,
+            )
+            if not polyline.ok:
+                check = polyline
+                break
+    assert check is not None
+    what = "path" if check is polyline else "time-parameterized trajectory"
+    comment = f"dense re-check of the {what} failed: {check.comment}"
+    return result(False, None, comment, 0.0, (*markers, *contact_markers(check)))
+
+
+def resample(timing: TimingResult, max_step: float) -> JointTrajectory:
+    """The timed trajectory with waypoints added (from its profile) every ``max_step``.
+
+    Keeps TOPPRA's waypoints and inserts samples of the time profile in every
+    interval where a joint moves more than ``max_step``, so that the polyline
+    through the waypoints follows the profile closely.
+    """
+    traj = timing.trajectory
+    if timing.profile is None or traj.times is None or traj.num_points < 2:
+        return traj
+    times = traj.times
+    q = traj.positions
+    for _ in range(RESAMPLE_ROUNDS):
+        spans = np.abs(np.diff(q, axis=0)).max(axis=1)
+        counts = np.maximum(1, np.ceil(spans / max_step - 1e-9)).astype(np.int64)
+        if np.all(counts == 1):
+            break
+        pieces = [
+            times[k] + (times[k + 1] - times[k]) * np.arange(n) / n for k, n in enumerate(counts)
+        ]
+        times = np.concatenate([*pieces, times[-1:]])
+        q = timing.sample(times)[0]
+    if len(times) == traj.num_points:
+        return traj
+    q, qd, qdd = timing.sample(times)
+    keep = np.searchsorted(times, traj.times)
+    q[keep] = traj.positions
+    if traj.velocities is not None:
+        qd[keep] = traj.velocities
+    if traj.accelerations is not None:
+        qdd[keep] = traj.accelerations
+    return JointTrajectory(traj.joint_names, q, times, qd, qdd)
+
+
+def contact_markers(check: DenseCheck) -> tuple[SolverMarker, ...]:
+    """One ``contact`` marker per colliding pair of a failed check."""
+    state = [] if check.state is None else check.state.tolist()
+    return tuple(
+        SolverMarker("contact", "colliding pair", {"pair": pair, "state": state})
+        for pair in check.pairs
+    )
+
+
+def failure(
+    scene: PlanningScene,
+    group: str,
+    comment: str,
+    t_start: float,
+    *,
+    markers: tuple[SolverMarker, ...] = (),
+) -> SolverResult:
+    """A failure without a trajectory."""
+    robot = scene.robot
+    assert isinstance(robot, RobotModel)
+    idx = np.asarray(robot.group(group).joint_indices)
+    return SolverResult(
+        False,
+        None,
+        comment,
+        group=group,
+        joint_indices=idx,
+        start_state=np.array(scene.q, dtype=float),
+        fraction=0.0,
+        markers=markers,
+        planning_time_s=time.perf_counter() - t_start,
+    )
+
+
+def pair_markers(pairs: list[tuple[str, str]], state: FloatArray) -> tuple[SolverMarker, ...]:
+    """Contact markers for colliding pairs at a full state."""
+    return tuple(
+        SolverMarker("contact", "colliding pair", {"pair": p, "state": state.tolist()})
+        for p in pairs
+    )
+
+
+def _time(
+    robot: RobotModel,
+    traj: JointTrajectory,
+    idx: IntArray,
+    settings: PlannerSettings,
+    path_tolerance: float,
+) -> TimingResult:
+    return time_parameterize(
+        traj,
+        robot.velocity_limits[idx],
+        robot.acceleration_limits[idx],
+        settings.max_velocity_scaling_factor,
+        settings.max_acceleration_scaling_factor,
+        path_tolerance=path_tolerance,
+    )

@@ -1,0 +1,174 @@
+"""Straight-line motion in joint space (MTC ``JointInterpolationPlanner``).
+
+The path from the start to the goal is split into equal steps so that no joint
+moves more than ``max_step`` between waypoints; the start, every waypoint and
+the goal are checked against the start scene for joint limits and collisions,
+and the first problem ends planning with a message naming it (MTC: "Start
+state is in collision!", "Waypoint is out of bounds!", ...; here with the
+joint or the colliding pair). A pose goal is first turned into a joint goal by
+IK (collision-free, within the path constraints).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pinocchio as pin
+
+from taskc.robot.ik import solve_ik
+from taskc.scene import PlanningScene
+from taskc.solvers.base import (
+    FloatArray,
+    PathConstraints,
+    PlannerSettings,
+    RandomSource,
+    Solver,
+    SolverResult,
+    as_generator,
+)
+from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
+from taskc.solvers.finish import failure, finish_path, pair_markers
+from taskc.solvers.frames import resolve_frame
+from taskc.solvers.state_checks import full_state, robot_of, state_problem
+
+#: Joint distance (rad or m, any joint) below which start and goal coincide.
+SAME_STATE = 1e-6
+
+#: IK time budget of a pose goal when the request has no time limit (s).
+IK_TIMEOUT_S = 0.1
+
+
+@dataclass(frozen=True)
+class JointInterpolationSettings(PlannerSettings):
+    """Settings of :class:`JointInterpolationSolver`.
+
+    Attributes:
+        max_step: Largest change of any joint between waypoints (rad or m).
+        max_effort: Effort for the first and last waypoint (grippers); kept for
+            the stages, not used in planning.
+    """
+
+    max_step: float = 0.1
+    max_effort: float | None = None
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not self.max_step > 0:
+            raise ValueError(f"max_step must be positive, got {self.max_step}")
+
+
+class JointInterpolationSolver(Solver):
+    """Linear interpolation in joint space with limit and collision checks on every waypoint."""
+
+    kind = "joint_interpolation"
+    settings: JointInterpolationSettings
+
+    def __init__(self, settings: JointInterpolationSettings | None = None) -> None:
+        super().__init__(settings or JointInterpolationSettings())
+
+    def plan(
+        self,
+        from_scene: PlanningScene,
+        to_state: FloatArray,
+        group: str,
+        timeout_s: float | None = None,
+        path_constraints: PathConstraints | None = None,
+        *,
+        rng: RandomSource = None,
+    ) -> SolverResult:
+        """Interpolate from ``from_scene.q`` to the group's joints of ``to_state``."""
+        t0 = time.perf_counter()
+        robot = robot_of(from_scene)
+        idx = np.asarray(robot.group(group).joint_indices)
+        goal = np.array(from_scene.q, dtype=float)
+        goal[idx] = full_state(robot, to_state)[idx]
+        constraints = bind_constraints(path_constraints, from_scene, idx)
+        start = np.array(from_scene.q, dtype=float)
+        for label, q in (("start", start), ("goal", goal)):
+            problem = state_problem(from_scene, q, idx) or constraint_problem(constraints, q[idx])
+            if problem:
+                pairs = from_scene.colliding_pairs(q) if "collision" in problem else []
+                return failure(
+                    from_scene,
+                    group,
+                    f"{label} state {problem}",
+                    t0,
+                    markers=pair_markers(pairs, q),
+                )
+        distance = float(np.abs(goal[idx] - start[idx]).max())
+        steps = 1 if distance < SAME_STATE else math.ceil(distance / self.settings.max_step - 1e-9)
+        fractions = np.arange(steps + 1, dtype=float) / steps
+        path = start[idx] + (goal[idx] - start[idx]) * fractions[:, np.newaxis]
+        path[-1] = goal[idx]
+        q = start.copy()
+        for k in range(1, steps):
+            q[idx] = path[k]
+            problem = state_problem(from_scene, q, idx) or constraint_problem(constraints, path[k])
+            if problem:
+                pairs = from_scene.colliding_pairs(q) if "collision" in problem else []
+                return failure(
+                    from_scene,
+                    group,
+                    f"waypoint {k} of {steps - 1} {problem}",
+                    t0,
+                    markers=pair_markers(pairs, q),
+                )
+        return finish_path(
+            from_scene,
+            group,
+            path,
+            self.settings,
+            t0,
+            fraction=1.0,
+            extra=full_state_problem(constraints, idx),
+            max_waypoint_step=self.settings.max_step,
+        )
+
+    def plan_to_pose(
+        self,
+        from_scene: PlanningScene,
+        frame: str,
+        offset: pin.SE3 | None,
+        target: pin.SE3,
+        group: str,
+        timeout_s: float | None = None,
+        path_constraints: PathConstraints | None = None,
+        *,
+        rng: RandomSource = None,
+    ) -> SolverResult:
+        """Solve IK for the pose (seeded by the start state), then interpolate to it."""
+        t0 = time.perf_counter()
+        robot = robot_of(from_scene)
+        idx = np.asarray(robot.group(group).joint_indices)
+        link, link_offset = resolve_frame(from_scene, frame, offset)
+        constraints = bind_constraints(path_constraints, from_scene, idx)
+        limit = self.settings.effective_timeout(timeout_s)
+        ik_timeout = IK_TIMEOUT_S if math.isinf(limit) else limit
+
+        def acceptable(q: FloatArray) -> bool:
+            return from_scene.is_valid(q) and not constraint_problem(constraints, q[idx])
+
+        solutions = solve_ik(
+            robot,
+            group,
+            link,
+            target,
+            offset=link_offset,
+            seed=np.array(from_scene.q, dtype=float),
+            rng=as_generator(rng),
+            is_valid=acceptable,
+            timeout=ik_timeout,
+        )
+        if not solutions:
+            return failure(
+                from_scene,
+                group,
+                f"IK failed for the pose target of '{frame}': no collision-free solution "
+                f"within {ik_timeout:g} s",
+                t0,
+            )
+        result = self.plan(from_scene, solutions[0], group, timeout_s, path_constraints, rng=rng)
+        return replace(result, planning_time_s=time.perf_counter() - t0)

@@ -1,0 +1,1 @@
+"""Primitive stages, one module per YAML stage type, built on ``taskc.core``."""
