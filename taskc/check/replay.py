@@ -118,6 +118,7 @@ class _Replay:
             raise _error(file, "joint_names", message)
         self.index = index
         order = np.array([index[n] for n in document.joint_names], dtype=int)
+        self.order = order
         self.start = np.zeros(len(names))
         self.start[order] = document.start.positions
         units = _joint_units(robot)
@@ -146,8 +147,11 @@ class _Replay:
             findings.extend(Finding(number, segment, stage, t, k, m) for t, k, m in ordered)
 
         q = self.start.copy()
-        velocity: FloatArray | None = np.zeros_like(q)
         scene = self.scene
+        if solution.start is not None:  # the solution's own start state
+            q[self.order] = solution.start.positions
+            scene = scene.with_state(q)
+        velocity: FloatArray | None = np.zeros_like(q)
         tracker = CollisionTracker()
         start_issues = check_positions(np.zeros(1), q[None], self.limits, opts.position_tolerance)
         start_issues = [(None, k, f"start state: {m}") for _, k, m in start_issues]

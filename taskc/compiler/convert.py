@@ -85,18 +85,20 @@ def orientation(value: OrientationConstraint) -> Any:
 
     MTC's tolerances about x, y and z become one cone about the link's z axis
     (the "keep upright" case): its width is the larger of the x and y tolerances
-    and its axis the target orientation's z axis (world z without a target).
+    and its axis the target orientation's z axis; without a target, the link's z
+    axis as it is at the start of the motion (the documented default).
     """
     import numpy as np
 
     from taskc.solvers.constraints import OrientationConstraint as Cone
 
-    x, y, z = 0.0, 0.0, 1.0
+    direction: tuple[float, float, float] | None = None
     if value.rpy is not None or value.quat is not None:
         rotation = se3(Transform(rpy=value.rpy, quat=value.quat)).rotation
         x, y, z = (float(v) for v in rotation @ np.array([0.0, 0.0, 1.0]))
+        direction = (x, y, z)
     tolerance = min(max(value.tolerance[0], value.tolerance[1]), float(np.pi) - 1e-3)
-    return Cone(value.link, (0.0, 0.0, 1.0), (x, y, z), max(tolerance, 1e-6))
+    return Cone(value.link, (0.0, 0.0, 1.0), direction, max(tolerance, 1e-6))
 
 
 def constraints(value: PathConstraints | None) -> tuple[Any, ...]:

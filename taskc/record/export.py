@@ -207,6 +207,23 @@ def solution_segments(
     return segments
 
 
+def solution_start(solution: Solution, start_scene: PlanningScene) -> StartState | None:
+    """The state ``solution`` starts from, if it is not the start scene's (else None).
+
+    A task whose first stage is a ``fixed_state`` (or alternatives of them), or whose
+    only stage is an IK generator, has solutions that start elsewhere than the task's
+    start state; the file records each one's own start so that it can be replayed.
+    """
+    first = next(iter(solution.sub_trajectories()), None)
+    scene = _scene(first.start) if first is not None else None
+    if scene is None:
+        return None
+    q = np.asarray(scene.q, dtype=float)
+    if q.shape == np.shape(start_scene.q) and np.array_equal(q, start_scene.q):
+        return None
+    return StartState.from_array(q)
+
+
 def export_statistics(task: ExportableTask, planning_time_s: float) -> Statistics:
     """The run's statistics: planning wall time and per-stage counts (root path ``""``)."""
     stages = [
@@ -263,6 +280,7 @@ def export_solutions(
             solution_segments(s, robot, start_scene, task_name),
             cost=float(s.cost),
             comment=s.comment,
+            start=solution_start(s, start_scene),
         )
         for s in solutions
     ]

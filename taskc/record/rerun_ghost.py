@@ -9,7 +9,9 @@ the recorder.
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -49,6 +51,58 @@ def _se3(value: Any) -> pin.SE3 | None:
     return pin.SE3(rotation, xyz)
 
 
+@dataclass(frozen=True)
+class VisualMesh:
+    """A ``<visual>`` mesh of the URDF: its link, its pose in the link, its file."""
+
+    link: str
+    origin: pin.SE3
+    path: Path
+
+
+def _resolve(filename: str, robot: RobotModel) -> Path | None:
+    if filename.startswith("package://"):
+        relative = filename.removeprefix("package://")
+        for folder in robot.package_dirs:
+            candidate = Path(folder) / relative
+            if candidate.is_file():
+                return candidate
+        return None
+    path = Path(filename.removeprefix("file://"))
+    if not path.is_absolute():
+        path = Path(robot.urdf_path).parent / path
+    return path if path.is_file() else None
+
+
+def _triple(element: ET.Element | None, key: str) -> list[float]:
+    text = element.get(key) if element is not None else None
+    return [float(v) for v in (text or "0 0 0").split()]
+
+
+def urdf_visuals(robot: RobotModel) -> list[VisualMesh]:
+    """The URDF's visual meshes in a format the viewer reads, unscaled ones only.
+
+    Read from the XML directly: building pinocchio's visual model would load
+    every mesh (half a second for the Panda) just to learn their paths.
+    """
+    found: list[VisualMesh] = []
+    root = ET.parse(robot.urdf_path).getroot()
+    for link in root.iter("link"):
+        for visual in link.iter("visual"):
+            mesh = visual.find("geometry/mesh")
+            if mesh is None or not mesh.get("filename"):
+                continue
+            scale = [float(v) for v in (mesh.get("scale") or "1 1 1").split()]
+            path = _resolve(str(mesh.get("filename")), robot)
+            if path is None or path.suffix.lower() not in _MEDIA or not np.allclose(scale, 1.0):
+                continue
+            origin = visual.find("origin")
+            xyz, rpy = _triple(origin, "xyz"), _triple(origin, "rpy")
+            placement = pin.SE3(pin.rpy.rpyToMatrix(*rpy), np.asarray(xyz, dtype=float))
+            found.append(VisualMesh(str(link.get("name")), placement, path))
+    return found
+
+
 class EefGhost:
     """An end effector's meshes, posed at IK targets on the ``attempt`` timeline.
 
@@ -77,23 +131,13 @@ class EefGhost:
         return cls(rec, robot, q, eef)
 
     def _log_meshes(self, eef: EndEffector) -> None:
-        model, visual = self.robot.model, self.robot.visual_model
-        data, vdata = model.createData(), visual.createData()
-        pin.forwardKinematics(model, data, self.q)
-        pin.updateFramePlacements(model, data)
-        pin.updateGeometryPlacements(model, data, visual, vdata)
-        mount = data.oMf[model.getFrameId(eef.parent_link)]
+        mount = self.robot.fk(self.q, eef.parent_link)
         links = set(eef.links) | {eef.parent_link}
-        for i, geom in enumerate(visual.geometryObjects):
-            link = model.frames[geom.parentFrame].name
-            path = Path(geom.meshPath) if geom.meshPath else None
-            if link not in links or path is None or path.suffix.lower() not in _MEDIA:
-                continue
-            if not path.is_file() or not np.allclose(geom.meshScale, 1.0):
-                continue
+        visuals = [v for v in urdf_visuals(self.robot) if v.link in links]
+        for i, visual in enumerate(visuals):
             frame = f"{GHOST_FRAME}/{i}"
-            relative = mount.actInv(vdata.oMg[i])
-            xyzquat = _xyzquat(relative)
+            placement = mount.actInv(self.robot.fk(self.q, visual.link)) * visual.origin
+            xyzquat = _xyzquat(placement)
             self.rec.log(
                 f"{GHOST_ENTITY}/frames/{i}",
                 rr.Transform3D(
@@ -104,11 +148,11 @@ class EefGhost:
                 ),
                 static=True,
             )
-            entity = f"{GHOST_ENTITY}/{rr.escape_entity_path_part(geom.name)}"
-            media = _MEDIA[path.suffix.lower()]
+            entity = f"{GHOST_ENTITY}/{rr.escape_entity_path_part(f'{visual.link}_{i}')}"
+            media = _MEDIA[visual.path.suffix.lower()]
             self.rec.log(
                 entity,
-                rr.Asset3D(contents=path.read_bytes(), media_type=media),
+                rr.Asset3D(contents=visual.path.read_bytes(), media_type=media),
                 rr.CoordinateFrame(frame),
                 static=True,
             )

@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 
 from taskc.core.solution import Solution, SubTrajectory
 from taskc.errors import TaskcError
+from taskc.record.rerun_batch import RowBatcher
 from taskc.record.rerun_blueprint import (
     PLOT_ENTITY,
     SEGMENTS_ENTITY,
@@ -30,7 +31,6 @@ from taskc.record.rerun_blueprint import (
     camera_for,
     plan_blueprint,
 )
-from taskc.record.rerun_batch import RowBatcher
 from taskc.record.rerun_ghost import EefGhost
 from taskc.record.rerun_markers import RED, describe, marker_archetypes
 from taskc.record.rerun_robot import WORLD_FRAME, RobotTrack
@@ -51,6 +51,8 @@ ATTEMPT_ENTITY = "attempt/markers"
 """Markers and trail of the attempt at the current ``attempt`` index (cleared at each)."""
 APPLICATION_ID = "taskc"
 TASK_ENTITY = "task"
+TRAIL_POINTS = 40
+"""About how many tool-frame points an attempt's trail is drawn with (its ends always)."""
 IK_TARGET_KINDS = frozenset({"ik_target", "ik", "ik_frame"})
 """Marker kinds that place the end-effector ghost."""
 """The task's name, solution count and planning time (static, JSON in ``task``)."""
@@ -306,7 +308,9 @@ class _Recorder:
                 trail.extend(states)
         if trail:
             q = trail[-1]
-            points = [self.robot.fk(s, self.trail_frame).translation for s in trail]
+            step = max(1, len(trail) // TRAIL_POINTS)
+            picked = [*trail[::step], trail[-1]] if (len(trail) - 1) % step else trail[::step]
+            points = [self.robot.fk(s, self.trail_frame).translation for s in picked]
             color = RED if solution.is_failure else (250, 200, 40)
             self.batch.add(
                 f"{ATTEMPT_ENTITY}/trail",

@@ -71,8 +71,8 @@ class ObjectTrack:
 
     name: str
     shape: Any
-    translations: list[Sequence[float]] = field(default_factory=list)
-    quaternions: list[Sequence[float]] = field(default_factory=list)
+    translations: list[Sequence[float] | FloatArray] = field(default_factory=list)
+    quaternions: list[Sequence[float] | FloatArray] = field(default_factory=list)
     present: list[bool] = field(default_factory=list)
 
 

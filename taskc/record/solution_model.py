@@ -82,7 +82,7 @@ class RobotReference(FileModel):
 
 
 class StartState(FileModel):
-    """The robot state every solution starts from."""
+    """The robot state solutions start from (the file's, or one solution's own)."""
 
     positions: list[Number] = Field(description="One value per entry of the file's joint_names.")
 
@@ -393,6 +393,11 @@ class PlannedSolution(FileModel):
     cost: Number = Field(description="Total cost (the ranking key, lowest first).")
     duration_s: NonNegative = Field(description="Sum of the trajectory segments' durations.")
     comment: Text = Field(default="", description="A note on the whole solution.")
+    start: StartState | None = Field(
+        default=None,
+        description="The state this solution starts from when it is not the file's start "
+        "(a task beginning at a fixed_state or an IK generator); absent: the file's start.",
+    )
     segments: list[Segment] = Field(description="Trajectories and scene changes, in order.")
 
     @classmethod
@@ -401,12 +406,17 @@ class PlannedSolution(FileModel):
         segments: Sequence[TrajectorySegment | SceneChangeSegment],
         cost: float | None = None,
         comment: str = "",
+        start: StartState | None = None,
     ) -> PlannedSolution:
         """A solution whose duration (and, by default, cost) is the sum of its segments'."""
         duration = sum(s.duration for s in segments if isinstance(s, TrajectorySegment))
         total = sum(s.cost for s in segments) if cost is None else cost
         return cls(
-            cost=float(total), duration_s=float(duration), comment=comment, segments=list(segments)
+            cost=float(total),
+            duration_s=float(duration),
+            comment=comment,
+            start=start,
+            segments=list(segments),
         )
 
 
@@ -455,6 +465,11 @@ class SolutionDocument(FileModel):
             )
         known = set(names)
         for i, solution in enumerate(self.solutions):
+            if solution.start is not None and len(solution.start.positions) != len(names):
+                raise located_error(
+                    f"{len(solution.start.positions)} values for {len(names)} joints",
+                    at=f"solutions[{i}].start.positions",
+                )
             for j, segment in enumerate(solution.segments):
                 if not isinstance(segment, TrajectorySegment):
                     continue

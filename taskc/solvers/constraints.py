@@ -36,17 +36,21 @@ class OrientationConstraint:
         frame: A robot link or tool frame, or an attached object or its
             subframe (``"bottle"``, ``"bottle/tip"``).
         axis: The constrained axis, in ``frame`` (normalized on use).
-        direction: The world direction it must stay close to (normalized).
+        direction: The world direction it must stay close to (normalized), or
+            None: the axis's world direction at the state the constraint is
+            bound at (the start of the motion), i.e. "keep it as it is".
         tolerance: Largest angle (rad) between them, in (0, π).
     """
 
     frame: str
     axis: tuple[float, float, float] = (0.0, 0.0, 1.0)
-    direction: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    direction: tuple[float, float, float] | None = (0.0, 0.0, 1.0)
     tolerance: float = 0.1
 
     def __post_init__(self) -> None:
         for name in ("axis", "direction"):
+            if getattr(self, name) is None and name == "direction":
+                continue
             value = np.asarray(getattr(self, name), dtype=float)
             if (
                 value.shape != (3,)
@@ -77,18 +81,22 @@ class BoundConstraint:
         self.robot = robot
         self.link, self.offset = resolve_frame(scene, spec.frame)
         self.axis_local = self.offset.rotation @ np.asarray(spec.axis)
-        self.direction = np.asarray(spec.direction)
+        self._model = robot.model
+        self._data = robot.model.createData()
+        self._fid = robot.frame_id(self.link)
+        self._q = np.array(base, dtype=float)
+        self._cols = np.asarray(joint_indices)
+        if spec.direction is None:  # keep the axis where it is at the bound state
+            axis = self.world_axis(self._q[self._cols])
+            self.direction = axis / np.linalg.norm(axis)
+        else:
+            self.direction = np.asarray(spec.direction)
         # An orthonormal basis of the plane orthogonal to the direction.
         helper = np.eye(3)[int(np.argmin(np.abs(self.direction)))]
         e1 = np.cross(self.direction, helper)
         e1 /= np.linalg.norm(e1)
         self.basis = np.vstack([e1, np.cross(self.direction, e1)])
         self.cos_tolerance = float(np.cos(spec.tolerance))
-        self._model = robot.model
-        self._data = robot.model.createData()
-        self._fid = robot.frame_id(self.link)
-        self._q = np.array(base, dtype=float)
-        self._cols = np.asarray(joint_indices)
 
     def world_axis(self, q_group: FloatArray) -> FloatArray:
         """The constrained axis in the world frame at the group state ``q_group``."""

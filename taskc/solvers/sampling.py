@@ -79,6 +79,10 @@ DEFAULT_TIMEOUT_S = 1.0
 #: 0.15 rad, rejection 10/10 (median 0.11 s), projection 9/10 (median 0.62 s).
 PROJECTION_BELOW = 0.05
 
+#: Fractions of ``padding`` tried in turn: the first at which the start and
+#: every goal are still collision-free is planned with (none: no padding).
+PADDING_STEPS = (1.0, 0.4, 0.2)
+
 #: Attempts after a path failed the dense re-check, each at half the resolution.
 MAX_REPLANS = 3
 
@@ -114,8 +118,9 @@ class OmplSettings(PlannerSettings):
             because the dense re-check follows (a miss means a re-plan).
         shortcut_attempts: Random shortcut attempts of the ``"taskc"`` simplifier.
         padding: World objects are inflated by this much (m) while planning
-            (:mod:`taskc.solvers.padding`), unless the start or a goal would
-            then collide; the dense re-check uses the true scene.
+            (:mod:`taskc.solvers.padding`); by less (:data:`PADDING_STEPS`),
+            or not at all, when the start or a goal would then collide. The
+            dense re-check uses the true scene.
     """
 
     planner: str = "RRTConnect"
@@ -129,8 +134,8 @@ class OmplSettings(PlannerSettings):
     ik_timeout_s: float = 0.5
     constraint_method: ConstraintMethod = "auto"
     simplifier: Simplifier = "taskc"
-    shortcut_link_step: float = 0.03
-    shortcut_attempts: int = 40
+    shortcut_link_step: float = 0.04
+    shortcut_attempts: int = 25
     padding: float = 0.005
 
     def __post_init__(self) -> None:
@@ -444,19 +449,24 @@ def _planning_scene(
     goals: list[FloatArray],
     group: str,
 ) -> PlanningScene:
-    """The padded scene, unless the start or a goal is only valid without the padding."""
+    """The scene padded as much as the start and every goal allow (see :data:`PADDING_STEPS`)."""
     robot = robot_of(scene)
     spec = robot.group(group)
     idx = np.asarray(spec.joint_indices)
-    padded = padded_scene(scene, padding, spec.links)
-    if padded is scene:
-        return scene
     q = start.copy()
-    for group_state in [start[idx], *goals]:
-        q[idx] = group_state
-        if not padded.is_valid(q):
+    for fraction in PADDING_STEPS:
+        padded = padded_scene(scene, padding * fraction, spec.links)
+        if padded is scene:
             return scene
-    return padded
+        valid = True
+        for group_state in [start[idx], *goals]:
+            q[idx] = group_state
+            if not padded.is_valid(q):
+                valid = False
+                break
+        if valid:
+            return padded
+    return scene
 
 
 def _projects(settings: OmplSettings, constraints: list[BoundConstraint]) -> bool:

@@ -29,7 +29,7 @@ SegmentCheck = Callable[[FloatArray], bool]
 """Validity of all states of a dense segment ``(M, dof)`` at once."""
 
 #: Random shortcut attempts after vertex reduction.
-SHORTCUT_ATTEMPTS = 40
+SHORTCUT_ATTEMPTS = 25
 
 
 def shortcut_path(

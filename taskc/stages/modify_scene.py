@@ -333,6 +333,9 @@ def _detach(name: str, link: str | None = None) -> Edit:
 def expand_names(scene: PlanningScene, names: Iterable[str]) -> list[str]:
     """Links and objects for ``names``: end effectors and groups become their links.
 
+    An end effector named like one of its links (Baxter's ``right_gripper``)
+    means the whole end effector: all its links.
+
     Raises:
         TaskcError: A name is no link, object, end effector or group.
     """
@@ -340,7 +343,11 @@ def expand_names(scene: PlanningScene, names: Iterable[str]) -> list[str]:
     objects = set(scene.objects) | set(scene.attached)
     out: list[str] = []
     for name in names:
-        if name in scene.links or name in objects:
+        if name in robot.end_effectors and name not in objects:
+            out.extend(robot.end_effectors[name].links)
+            if name in scene.links and name not in robot.end_effectors[name].links:
+                out.append(name)
+        elif name in scene.links or name in objects:
             out.append(name)
         elif name in robot.end_effectors:
             out.extend(robot.end_effectors[name].links)

@@ -63,6 +63,28 @@ def test_the_first_motion_must_start_at_the_start_state(panda):
     ]
 
 
+def test_a_solution_with_its_own_start_is_replayed_from_it(panda):
+    # A task beginning at a fixed_state: the file's start is elsewhere, the solution
+    # records where it starts.
+    data, _ = corrupted(build.simple_move(panda))
+    data["solutions"][0]["start"] = {"positions": list(data["start"]["positions"])}
+    data["start"]["positions"][0] = 0.1
+    report = check(data)
+    assert report.ok, texts(report)
+    data["solutions"][0]["start"]["positions"][0] = 0.2
+    assert texts(check(data)) == [
+        "solution 0, segment 0 'move to goal' t=0s: does not start at start.positions: "
+        "panda_joint1 by -0.2 rad (tolerance 1e-06)"
+    ]
+
+
+def test_a_solution_start_of_the_wrong_size_is_refused(panda):
+    data, _ = corrupted(build.simple_move(panda))
+    data["solutions"][0]["start"] = {"positions": [0.0]}
+    with pytest.raises(Exception, match=r"solutions\[0\]\.start\.positions"):
+        parse_solution(data)
+
+
 def test_a_waypoint_outside_the_position_limits_is_found(panda):
     data, segments = corrupted(build.simple_move(panda))
     point = segments[0]["points"][10]
