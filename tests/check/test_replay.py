@@ -8,6 +8,7 @@ import pytest
 import solution_builders as build
 
 from taskc.check import CheckReport, check_document
+from taskc.errors import ConfigError
 from taskc.record.solution_file import SolutionDocument, parse_solution
 
 
@@ -81,7 +82,7 @@ def test_a_solution_with_its_own_start_is_replayed_from_it(panda):
 def test_a_solution_start_of_the_wrong_size_is_refused(panda):
     data, _ = corrupted(build.simple_move(panda))
     data["solutions"][0]["start"] = {"positions": [0.0]}
-    with pytest.raises(Exception, match=r"solutions\[0\]\.start\.positions"):
+    with pytest.raises(ConfigError, match=r"solutions\[0\]\.start\.positions"):
         parse_solution(data)
 
 

@@ -82,6 +82,19 @@ def test_path_constraint_keeps_the_hand_pointing_down():
         assert all(bound.angle(a + f * (b - a)) <= 0.15 + 0.005 for f in np.arange(n) / n)
 
 
+def test_a_constraint_without_direction_keeps_the_axis_as_at_the_start():
+    start, goal = around_the_box()[0]
+    scene = box_scene().with_state(start)
+    keep = OrientationConstraint("tcp", axis=(0, 0, 1), direction=None, tolerance=0.15)
+    idx = np.asarray(panda().group(GROUP).joint_indices)
+    bound = bind_constraints([keep], scene, idx)[0]
+    assert bound.angle(start[idx]) == pytest.approx(0.0, abs=1e-6)
+    assert bound.direction == pytest.approx(panda().fk(start, "tcp").rotation[:, 2])
+    result = OmplSolver().plan(scene, goal, GROUP, 5.0, [keep], rng=1)
+    assert result.success, result.comment
+    assert max(bound.angle(q) for q in result.trajectory.positions) <= 0.15
+
+
 def test_start_violating_the_constraint_is_a_failure():
     start, goal = around_the_box()[0]
     scene = box_scene().with_state(start)
