@@ -9,6 +9,7 @@ pass reads ``FILE:LINE:COL: error: <yaml path>: <message>``.
 from __future__ import annotations
 
 import importlib
+import importlib.metadata
 import os
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
@@ -94,6 +95,33 @@ def registered_checks() -> list[Check]:
     return list(_CHECKS)
 
 
+ENTRY_POINT_GROUP = "taskc.stages"
+"""Installed packages list their stage modules under this entry-point group."""
+
+_entry_point_errors: list[str] | None = None
+
+
+def load_entry_point_plugins() -> list[str]:
+    """Import every module of the ``taskc.stages`` entry-point group, once per process.
+
+    Returns:
+        One message per module that failed to import (the same list on later calls).
+    """
+    global _entry_point_errors
+    if _entry_point_errors is None:
+        _entry_point_errors = []
+        for entry in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+            try:
+                entry.load()
+            except Exception as exc:  # a plugin's own failure must not crash validation
+                _entry_point_errors.append(
+                    f"cannot import the installed stage plugin '{entry.name}' "
+                    f"({entry.value}, entry point group '{ENTRY_POINT_GROUP}'): "
+                    f"{type(exc).__name__}: {exc}"
+                )
+    return _entry_point_errors
+
+
 def _load_plugins(data: Any, marks: SourceMap) -> list[Diagnostic]:
     """Import the modules named under ``plugins:`` so they can register stage types."""
     if not isinstance(data, dict) or not isinstance(data.get("plugins"), list):
@@ -153,6 +181,9 @@ def _load(
     diagnostics = list(document.diagnostics)
     if not document.ok:
         return None, sort_diagnostics(diagnostics)
+    diagnostics += [
+        Diagnostic(document.file, 1, 1, "", message) for message in load_entry_point_plugins()
+    ]
     diagnostics += _load_plugins(document.data, document.marks)
     spec, found = check_schema(document.data, document.marks, document.file)
     diagnostics += found
