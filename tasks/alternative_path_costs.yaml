@@ -6,7 +6,7 @@
 # rate their path with different cost terms (joint path length, trajectory duration,
 # hand and elbow motion, hand rotation); plan(0) keeps them all, ranked by cost.
 # Deviations: none.
-# Resolved interfaces: GEN [CONN CONN CONN CONN CONN] GEN.
+# Resolved interfaces: GEN CONN GEN (every alternative CONN).
 task: alternative path costs
 robot: panda
 start: extended

@@ -6,7 +6,7 @@
 # Deviations: the current state is "ready" (the demo's robot starts there). Goal 2
 # sets panda_joint1 = -3.0, outside the Panda's limits [-2.8973, 2.8973]; here it
 # is the lower limit.
-# Resolved interfaces: GEN [FW FW].
+# Resolved interfaces: GEN FW (both children FW).
 task: alternatives
 robot: panda
 start: ready

@@ -4,7 +4,7 @@
 # move the arm from the current state to "extended", first with the Cartesian
 # planner and, only if that finds nothing, by joint interpolation.
 # Deviations: the current state is "ready" (the demo's robot starts there).
-# Resolved interfaces: GEN [FW FW].
+# Resolved interfaces: GEN FW (both children FW).
 task: fallbacks
 robot: panda
 start: ready

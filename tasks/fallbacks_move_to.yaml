@@ -6,15 +6,17 @@
 # motion, then RRTConnect. Each initial state is one job of the fallbacks container
 # (PROPAGATE_FORWARDS): it falls through to the first child that succeeds.
 #   close to target state in workspace              -> the Cartesian path succeeds;
-#   directly reachable without collision            -> the Cartesian path fails (its
-#                                                      straight line is out of reach),
-#                                                      PTP succeeds;
+#   directly reachable without collision            -> the Cartesian path fails (no IK
+#                                                      along the line from the
+#                                                      stretched arm), PTP succeeds;
 #   getting to target requires collision avoidance  -> a box stands in the way of
 #                                                      both, RRTConnect goes around it.
+# A Cartesian path to a joint goal moves the hand to the goal's hand pose (as MTC's
+# CartesianPath does), so its final joint values may differ from the goal's.
 # Deviations: taskc has no Pilz planner; "PTP path" uses joint interpolation, which is
 # the same straight line in joint space. The demo sets panda_joint4 = 0 for the second
 # state, above the Panda's joint limit (-0.0698); here it is that limit.
-# Resolved interfaces: [GEN GEN GEN] [FW FW FW].
+# Resolved interfaces: GEN FW (every initial state GEN, every fallback FW).
 task: fallback strategies in MoveTo
 robot: panda
 start: ready

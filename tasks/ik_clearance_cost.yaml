@@ -5,7 +5,10 @@
 # hand pose (0.3, 0, 0.35), rotated pi about y, up to 100 times and rank the solutions
 # by the clearance cost 1 / (distance to the world + 1e-5): the solution farthest from
 # the obstacle comes first.
-# Deviations: none (cumulative: false and with_world: true are the demo's defaults).
+# Deviations: none in the tree (cumulative: false and with_world: true are the demo's
+# defaults). taskc bounds the IK search per target by a number of attempts, the 1 s
+# timeout being a safety net, so fewer than 100 distinct solutions (0.1 rad apart)
+# come back than MTC finds in 1 s; the ranking is the same.
 # Resolved interfaces: GEN.
 task: clearance IK
 robot: panda

@@ -6,7 +6,7 @@
 # them into one trajectory of both groups.
 # Deviations: the current state is "ready" with the hand "open", so that closing the
 # hand is a motion (the demo plans from whatever state the robot is in).
-# Resolved interfaces: GEN [FW FW].
+# Resolved interfaces: GEN FW (both children FW).
 task: merger
 robot: panda
 start: [ready, open]

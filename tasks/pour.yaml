@@ -32,11 +32,12 @@ x-upright: &upright                         # keep the bottle upright: any rotat
   orientation:
     link: bottle
     rpy: [0, 0, 0]
-    tolerance: [0.04, 0.04, 3.1416]
+    tolerance: [0.2, 0.2, 3.1416]
 planners:
   sampling: {ompl: RRTConnect}
   cartesian: {cartesian: {step_size: 0.005}}
   interpolation: {joint_interpolation: {}}
+  transit: {multi: [interpolation, sampling]}   # a straight joint path if it stays upright
 max_solutions: 1
 stages:
   - current_state: current state
@@ -72,7 +73,7 @@ stages:
         monitor: open gripper
 
   - connect: move to pouring start
-    planners: {manipulator: sampling}
+    planners: {manipulator: transit}
     timeout: 5.0
     path_constraints: *upright
 
@@ -97,7 +98,7 @@ stages:
       - {xyz: [0, -0.10, 0.20]}
 
   - connect: move to place
-    planners: {manipulator: sampling}
+    planners: {manipulator: transit}
     timeout: 5.0
     path_constraints: *upright
 

@@ -80,7 +80,7 @@ class PathLength(TrajectoryCostTerm):
             self.weights = dict.fromkeys(joints, 1.0)
 
     def of_sub_trajectory(self, s: SubTrajectory) -> tuple[float, str]:
-        """Sum of the (weighted) Euclidean joint steps between waypoints."""
+        """Sum over waypoints of the (weighted) joint distance, Σ wᵢ|Δqᵢ|, as MoveIt measures it."""
         traj = _trajectory(s)
         if traj is None:
             return 0.0, ""
@@ -89,7 +89,7 @@ class PathLength(TrajectoryCostTerm):
         if self.weights is not None:
             w = np.array([self.weights.get(j, 0.0) for j in traj.joint_names], dtype=float)
             steps = steps * w
-        return float(np.linalg.norm(steps, axis=1).sum()), ""
+        return float(np.abs(steps).sum()), ""
 
 
 class TrajectoryDuration(TrajectoryCostTerm):
@@ -124,7 +124,7 @@ class DistanceToReference(TrajectoryCostTerm):
         self.weights = np.array([float(w.get(n, 1.0)) for n in self.names], dtype=float)
 
     def _distance(self, values: FloatArray) -> float:
-        return float(np.linalg.norm((values - self.reference) * self.weights))
+        return float(np.abs((values - self.reference) * self.weights).sum())
 
     def of_sub_trajectory(self, s: SubTrajectory) -> tuple[float, str]:
         """Distance at one state, or the average over the waypoints."""

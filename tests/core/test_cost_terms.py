@@ -222,7 +222,7 @@ def test_planar_scene_implements_protocol() -> None:
 
 
 def test_path_length_all_weighted_and_selected() -> None:
-    assert PathLength()(sub(TRAJ)) == (5.0, "")
+    assert PathLength()(sub(TRAJ)) == (7.0, "")  # MoveIt's joint distance: |3| + |4|
     assert PathLength({"j1": 2.0, "j2": 0.0})(sub(TRAJ)) == (6.0, "")
     assert PathLength(["j2"])(sub(TRAJ)) == (4.0, "")
     assert PathLength()(sub(None)) == (0.0, "")
@@ -236,9 +236,9 @@ def test_trajectory_duration() -> None:
 def test_distance_to_reference_state_and_average() -> None:
     scene = PlanarScene(3.0, 4.0)
     term = DistanceToReference({"j1": 0.0, "j2": 0.0}, Mode.START_INTERFACE)
-    assert term(sub(TRAJ, scene)) == (5.0, "")
+    assert term(sub(TRAJ, scene)) == (7.0, "")  # |3| + |4|
     average = DistanceToReference({"j1": 0.0, "j2": 0.0})
-    assert average(sub(TRAJ, scene)) == (2.5, "")  # (0 + 5) / 2
+    assert average(sub(TRAJ, scene)) == (3.5, "")  # (0 + 7) / 2
     weighted = DistanceToReference({"j1": 1.0}, Mode.TRAJECTORY, weights={"j1": 2.0})
     assert weighted(sub(TRAJ, scene)) == (3.0, "")  # (|0-1|*2 + |3-1|*2) / 2
 

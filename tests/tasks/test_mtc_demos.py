@@ -47,7 +47,7 @@ DEMOS: dict[str, int] = {
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
 
-SLOW = {"modular", "constrained", "fallbacks_move_to", "alternative_path_costs"}
+SLOW = {"modular", "constrained", "alternative_path_costs"}
 """Demos whose planning takes a second or more."""
 
 TAU = 2 * np.pi
@@ -162,6 +162,14 @@ def test_every_demo_is_in_tasks() -> None:
 
 
 @pytest.mark.parametrize("name", sorted(DEMOS))
+def test_demo_validates_without_warnings(name: str) -> None:
+    """No property of a port goes unread."""
+    result = CliRunner().invoke(app, ["validate", str(TASKS / f"{name}.yaml")])
+    assert result.exit_code == 0, result.output
+    assert "warning" not in result.output
+
+
+@pytest.mark.parametrize("name", sorted(DEMOS))
 def test_demo_file_states_its_origin(name: str) -> None:
     """Each port names its schema, the MTC demo it ports and its deviations."""
     text = (TASKS / f"{name}.yaml").read_text()
@@ -223,6 +231,7 @@ def test_cartesian_moves_the_hand_as_stated(panda: RobotModel, planned: Planned)
     assert end_of(document, solution) == pytest.approx(start_of(document, solution), abs=1e-2)
 
 
+@pytest.mark.slow
 def test_modular_runs_the_template_five_times(panda: RobotModel, planned: Planned) -> None:
     """Five instances of the module, each x, y, rz and back to ready."""
     document = planned("modular")
@@ -239,7 +248,6 @@ def test_modular_runs_the_template_five_times(panda: RobotModel, planned: Planne
             assert q[arm] == pytest.approx(ready[arm], abs=1e-3)
 
 
-@pytest.mark.slow
 def test_fallbacks_move_to_falls_through_to_the_first_planner_that_succeeds(
     panda: RobotModel, planned: Planned
 ) -> None:
@@ -334,8 +342,8 @@ def term_value(
     qs: np.ndarray,
 ) -> float:
     """The cost term of the alternative ``stage``, recomputed from its trajectory."""
-    if stage == "path length":  # taskc's path_length: the sum of Euclidean joint steps
-        return float(np.linalg.norm(np.diff(qs, axis=0), axis=1).sum())
+    if stage == "path length":  # MoveIt's joint distance: the sum of |Δq| over joints and steps
+        return float(np.abs(np.diff(qs, axis=0)).sum())
     if stage == "trajectory duration":
         return segment.duration
     link = "panda_link4" if stage == "elbow motion" else "panda_hand"
@@ -409,9 +417,11 @@ def test_compute_ik_reaches_the_generated_pose(panda: RobotModel, planned: Plann
         target = start * pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.2]))
         assert end.translation == pytest.approx(target.translation, abs=1e-3)
         assert np.linalg.norm(pin.log3(target.rotation.T @ end.rotation)) < 1e-3
-    ends = [end_of(document, s) for s in document.solutions]
-    gaps = [np.linalg.norm(a - b) for i, a in enumerate(ends) for b in ends[i + 1 :]]
-    assert min(gaps) >= 0.1  # min_solution_distance
+    # min_solution_distance 0.1 apart, in MoveIt's joint distance (sum of |differences|).
+    arm = [document.joint_names.index(f"panda_joint{i}") for i in range(1, 8)]
+    ends = [end_of(document, s)[arm] for s in document.solutions]
+    gaps = [np.abs(a - b).sum() for i, a in enumerate(ends) for b in ends[i + 1 :]]
+    assert min(gaps) >= 0.1
 
 
 @pytest.mark.slow
