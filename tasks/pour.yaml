@@ -74,7 +74,7 @@ stages:
 
   - connect: move to pouring start
     planners: {manipulator: transit}
-    timeout: 5.0
+    timeout: 1.5
     path_constraints: *upright
 
   - compute_ik: pouring start IK
@@ -99,7 +99,7 @@ stages:
 
   - connect: move to place
     planners: {manipulator: transit}
-    timeout: 5.0
+    timeout: 1.5
     path_constraints: *upright
 
   - place: place bottle
