@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import bisect
+import hashlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -14,6 +15,7 @@ from taskc.core.context import InitContext
 from taskc.core.cost import CostFunction, CostTerm
 from taskc.core.parallel import Wrapper
 from taskc.core.properties import PropertyError
+from taskc.core.seeding import derive_rng
 from taskc.core.solution import Marker, Solution, SubTrajectory
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
@@ -98,7 +100,8 @@ class ComputeIK(Wrapper):
     2. Unless ``ignore_collisions``, the end effector placed at the target is
        checked for collisions first: ``"eef in collision: panda_hand – table"``.
     3. IK is seeded with the state's robot state first, then with random states
-       from the stage's generator, until ``max_ik_solutions`` distinct solutions
+       drawn from a generator derived from the task seed and the IK problem (target,
+       ik frame, seed state; see ``_problem_rng``), until ``max_ik_solutions`` distinct solutions
        (``min_solution_distance`` apart) are found or ``max_ik_attempts`` attempts
        are used up (deterministic given the task seed); ``timeout`` is only a
        safety net, and a run that hits it is no longer reproducible. Each
@@ -328,7 +331,7 @@ class ComputeIK(Wrapper):
             target.pose,
             offset=target.offset,
             seed=np.array(scene.q),
-            rng=self.rng,
+            rng=self._problem_rng(target, scene.q),
             is_valid=is_valid,
             max_solutions=max_solutions,
             min_solution_distance=min_distance,
@@ -352,6 +355,26 @@ class ComputeIK(Wrapper):
                 join_comment(prefix, "no IK found"),
                 [self._target_marker(target, failed=True)],
             )
+
+    def _problem_rng(self, target: _Target, seed_state: Sequence[float]) -> np.random.Generator:
+        """The random restarts of one IK problem: from the task seed and the problem itself.
+
+        The generator depends on the task's seed, the target pose, the ik frame
+        and the seed state, not on the stage's name or on when the search
+        reaches this target; so the same target gets the same solutions whatever
+        the stage is called or in which order targets are solved (a ``pick``
+        template and the same stages written out give the same solutions).
+        """
+        task = self.task
+        parts = (
+            np.asarray(target.pose.homogeneous, dtype=float),
+            np.asarray(target.offset.homogeneous, dtype=float),
+            np.asarray(seed_state, dtype=float),
+        )
+        digest = hashlib.sha256(f"{target.group}|{target.link}|".encode())
+        for array in parts:
+            digest.update((np.round(array, 9) + 0.0).tobytes())  # + 0.0: no negative zeros
+        return derive_rng(task.seed if task is not None else 0, "ik:" + digest.hexdigest())
 
     def _target(self, scene: PlanningScene) -> _Target:
         """Resolve group, IK link and target pose in ``scene``.
