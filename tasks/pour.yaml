@@ -74,7 +74,7 @@ stages:
 
   - connect: move to pouring start
     planners: {manipulator: transit}
-    timeout: 1.5
+    timeout: 0.5                            # per pair; most are solved by the straight line
     path_constraints: *upright
 
   - compute_ik: pouring start IK
@@ -99,7 +99,7 @@ stages:
 
   - connect: move to place
     planners: {manipulator: transit}
-    timeout: 1.5
+    timeout: 0.5                            # per pair; most are solved by the straight line
     path_constraints: *upright
 
   - place: place bottle

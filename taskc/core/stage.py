@@ -18,7 +18,7 @@ from taskc.core.flags import (
 )
 from taskc.core.interface import Interface
 from taskc.core.properties import PropertyError, PropertyMap, undefined_error
-from taskc.core.seeding import derive_rng
+from taskc.core.seeding import derive_rng, problem_rng
 from taskc.core.solution import Solution, SubTrajectory
 from taskc.core.state import InterfaceState
 
@@ -133,6 +133,15 @@ class Stage:
         if self._task is not None:
             return self._task.rng(self.path)
         return derive_rng(0, self.path)
+
+    def problem_rng(self, *parts: object) -> np.random.Generator:
+        """A fresh generator for one planning problem: the task seed and ``parts`` only.
+
+        See :func:`taskc.core.seeding.problem_rng`: the same problem (e.g. a
+        start and a goal state) gets the same numbers whatever the stage is
+        called and whenever the search reaches it.
+        """
+        return problem_rng(self._task.seed if self._task is not None else 0, *parts)
 
     # -------------------------------------------------------------- properties
     def property_chain(self, *, anonymous: bool = False) -> list[tuple[str, PropertyMap]]:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import bisect
-import hashlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -15,7 +14,6 @@ from taskc.core.context import InitContext
 from taskc.core.cost import CostFunction, CostTerm
 from taskc.core.parallel import Wrapper
 from taskc.core.properties import PropertyError
-from taskc.core.seeding import derive_rng
 from taskc.core.solution import Marker, Solution, SubTrajectory
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
@@ -331,7 +329,7 @@ class ComputeIK(Wrapper):
             target.pose,
             offset=target.offset,
             seed=np.array(scene.q),
-            rng=self._problem_rng(target, scene.q),
+            rng=self._problem_rng(target, np.asarray(scene.q, dtype=float)),
             is_valid=is_valid,
             max_solutions=max_solutions,
             min_solution_distance=min_distance,
@@ -356,7 +354,7 @@ class ComputeIK(Wrapper):
                 [self._target_marker(target, failed=True)],
             )
 
-    def _problem_rng(self, target: _Target, seed_state: Sequence[float]) -> np.random.Generator:
+    def _problem_rng(self, target: _Target, seed_state: np.ndarray) -> np.random.Generator:
         """The random restarts of one IK problem: from the task seed and the problem itself.
 
         The generator depends on the task's seed, the target pose, the ik frame
@@ -365,16 +363,14 @@ class ComputeIK(Wrapper):
         the stage is called or in which order targets are solved (a ``pick``
         template and the same stages written out give the same solutions).
         """
-        task = self.task
-        parts = (
+        return self.problem_rng(
+            "ik",
+            target.group,
+            target.link,
             np.asarray(target.pose.homogeneous, dtype=float),
             np.asarray(target.offset.homogeneous, dtype=float),
             np.asarray(seed_state, dtype=float),
         )
-        digest = hashlib.sha256(f"{target.group}|{target.link}|".encode())
-        for array in parts:
-            digest.update((np.round(array, 9) + 0.0).tobytes())  # + 0.0: no negative zeros
-        return derive_rng(task.seed if task is not None else 0, "ik:" + digest.hexdigest())
 
     def _target(self, scene: PlanningScene) -> _Target:
         """Resolve group, IK link and target pose in ``scene``.

@@ -212,7 +212,8 @@ class Connect(Connecting):
             idx = robot.group(group).joint_indices
             goal = np.array(current.q, dtype=float)
             goal[idx] = goal_q[idx]
-            result = solver.plan(current, goal, group, timeout, constraints, rng=self.rng)
+            rng = self.problem_rng("connect", group, np.asarray(current.q, dtype=float), goal)
+            result = solver.plan(current, goal, group, timeout, constraints, rng=rng)
             timed = timed_trajectory(result, np.asarray(current.q), backward=False)
             if not result.success or timed is None:
                 failure = SubTrajectory.failure(

@@ -24,7 +24,14 @@ class ComputeIKSpec(WrapperSpec):
     TYPE: ClassVar[str] = "compute_ik"
     name: Name = Field(alias="compute_ik", description=NAME_DESCRIPTION)
     timeout: Positive | None = Field(
-        default=None, description="IK time limit in s per target (default: the robot's IK timeout)."
+        default=None,
+        description="Safety-net time limit in s per target (default 1 s). The search stops "
+        "after max_ik_attempts; hitting this limit first makes results machine-dependent.",
+    )
+    max_ik_attempts: PositiveInt = Field(
+        default=64,
+        description="IK attempts per target, the seed state included: bounds the search "
+        "so that the same seed gives the same solutions.",
     )
     eef: Name | None = Field(default=None, description="The end effector (inherited if not set).")
     group: Name | None = Field(
