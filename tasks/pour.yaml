@@ -78,7 +78,7 @@ stages:
     path_constraints: *upright
 
   - compute_ik: pouring start IK
-    ik_frame: {link: bottle, xyz: [0, 0, 0.1]}   # the tip (bottle/tip)
+    ik_frame: bottle/tip
     max_ik_solutions: 2
     stage:
       generate_pose: bottle above glass
@@ -87,7 +87,7 @@ stages:
 
   - move_along: pouring
     planner: cartesian
-    ik_frame: {link: bottle, xyz: [0, 0, 0.1]}   # the tip (bottle/tip)
+    ik_frame: bottle/tip
     frame: glass
     timeout: 5.0
     waypoints:                              # the tip over the glass: tilt, hold, tilt back

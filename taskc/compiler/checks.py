@@ -81,10 +81,17 @@ class Checker:
             self.err(path, unknown_name("object", name, self.objects))
 
     def link(self, path: Path, name: str, *, objects: bool = True) -> None:
-        """A robot link or tool frame, or (with ``objects``) an object that may be attached."""
+        """A robot link or tool frame, or (with ``objects``) an object that may be attached.
+
+        With ``objects``, an object's subframe (``object/subframe``) is a frame too.
+        """
         if name in self.robot.frames or (objects and name in self.objects):
             return
-        choices = [*self.robot.frames, *(self.objects if objects else ())]
+        base, sep, sub = name.partition("/")
+        if objects and sep and sub in self.objects.get(base, ()):
+            return
+        subframes = [f"{o}/{s}" for o, subs in self.objects.items() for s in subs]
+        choices = [*self.robot.frames, *((*self.objects, *subframes) if objects else ())]
         kind = "link or object" if objects else "link"
         self.err(path, unknown_name(kind, name, choices))
 

@@ -107,3 +107,34 @@ def test_validate_with_a_warm_cache_does_not_import_pinocchio(tmp_path: Path) ->
     subprocess.run(run, env=env, check=True, capture_output=True)  # fills the cache
     out = subprocess.run(run, env=env, check=True, capture_output=True, text=True)
     assert out.stdout.strip() == "False"
+
+
+SUBFRAME_TASK = """\
+task: t
+robot: panda
+scene:
+  objects:
+    bottle:
+      cylinder: {radius: 0.03, height: 0.2}
+      pose: {xyz: [0.5, 0, 0.1]}
+      subframes: {tip: {xyz: [0, 0, 0.1]}}
+planners:
+  c: {cartesian: {}}
+stages:
+  - current_state: start
+  - move_relative: up
+    planner: c
+    group: panda_arm
+    ik_frame: {frame}
+    direction: {linear: [0, 0, 1]}
+    distance: 0.05
+"""
+
+
+def test_object_subframe_is_an_ik_frame(tmp_path: Path) -> None:
+    assert _messages(tmp_path, SUBFRAME_TASK.replace("{frame}", "bottle/tip")) == []
+
+
+def test_unknown_object_subframe_suggests_the_known_one(tmp_path: Path) -> None:
+    [message] = _messages(tmp_path, SUBFRAME_TASK.replace("{frame}", "bottle/tipp"))
+    assert message == "unknown link or object 'bottle/tipp' (did you mean 'bottle/tip'?)"

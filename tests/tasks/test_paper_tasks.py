@@ -339,7 +339,9 @@ def test_pour_moves_the_tip_through_the_waypoints(pour_run: Path) -> None:
     ik = _stage(spec, "compute_ik", "pouring start IK")
     pour = _stage(spec, "move_along", "pouring")
     assert pour["frame"] == "glass"
-    tip = pin.SE3(np.eye(3), np.array(pour["ik_frame"]["xyz"], dtype=float))
+    assert pour["ik_frame"] == "bottle/tip"
+    tip_offset = document["scene"]["objects"]["bottle"]["subframes"]["tip"]["xyz"]
+    tip = pin.SE3(np.eye(3), np.array(tip_offset, dtype=float))
     waypoints = [ik["stage"]["pose"], *pour["waypoints"]]
     targets = [
         glass * pin.SE3(pin.rpy.rpyToMatrix(*w.get("rpy", [0, 0, 0])), np.array(w["xyz"]))
