@@ -81,15 +81,6 @@ class Twist:
 MotionDirection = Twist | JointDeltas
 
 
-REACHED_TOLERANCE = {False: 1e-4, True: 1e-3}
-"""How far (m, or rad for pure rotations) short of ``min_distance`` still counts as reached.
-
-The achieved distance is measured on the timed trajectory, whose end may differ
-from the planned one by far less than the Cartesian solver's precision (1 mm);
-without this, a motion that stops at 0.09999 m fails a 0.1 m minimum.
-"""
-
-
 class MoveRelative(PropagatingEitherWay):
     """Moves the ik frame relative to where it is, or the joints by deltas (MTC ``MoveRelative``).
 
@@ -349,7 +340,7 @@ class MoveRelative(PropagatingEitherWay):
         note = f"moved {achieved:.3g} of {wanted:.3g} {unit}"
         planner = f"{solver_name(self.planner)}: {result.comment}" if result.comment else ""
         if low > 0:
-            if achieved >= low - REACHED_TOLERANCE[rotation]:
+            if achieved >= low - 1e-9:
                 return True, note if result.success else f"{note} (stopped early: {planner})"
             why = f"min_distance not reached ({fmt_pair(achieved, low)})"
             return False, f"{why}: {planner}" if planner and not result.success else why

@@ -464,19 +464,3 @@ def test_unknown_names_are_clear_failures(direction: object, message: str) -> No
     stage = MoveRelative("m", planner=planner, group=GROUP, direction=direction)  # type: ignore[arg-type]
     assert plan(stage, ready()).num_solutions == 0
     assert [f.comment for f in stage.failures] == [message]
-
-
-@pytest.mark.parametrize(
-    ("achieved", "accepted"), [(0.09995, True), (0.1, True), (0.0998, False), (0.07, False)]
-)
-def test_min_distance_is_reached_within_a_tenth_of_a_millimetre(
-    achieved: float, accepted: bool
-) -> None:
-    from taskc.solvers.base import SolverResult
-
-    stage = MoveRelative("lift", planner=CartesianSolver(), direction=Twist("world", (0, 0, 1)))
-    stopped = SolverResult(False, None, comment="blocked")
-    ok, comment = stage._verdict(stopped, achieved, 0.15, 0.1, rotation=False)
-    assert ok is accepted
-    if not accepted:
-        assert comment.startswith("min_distance not reached (")
