@@ -36,6 +36,10 @@ def _register() -> None:
     app.command("view")(cmd_view.view)
     app.command("inspect")(cmd_inspect.inspect)
 
+    from taskc.cli import cmd_export
+
+    app.command("export")(cmd_export.export)
+
 
 _register()
 
