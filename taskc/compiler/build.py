@@ -195,6 +195,10 @@ class Builder:
             kwargs.setdefault("scene", self.start_scene)
         if node.type == "fixed_state":
             kwargs.setdefault("scene", self.start_scene)
+        if node.type == "merger":  # the core's Merger is robot-free: give it the robot's merge
+            from taskc.stages.merge_motions import merge_motions
+
+            kwargs.setdefault("merge", merge_motions)
         if node.template is not None:
             cls = _import(_TEMPLATE_CLASSES[node.template])
         else:

@@ -18,22 +18,47 @@ from taskc.core.flags import (
     InterfaceFlags,
 )
 from taskc.core.parallel import ParallelContainerBase
-from taskc.core.solution import Solution, SubTrajectory
+from taskc.core.solution import Marker, Solution, SubTrajectory
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 
-__all__ = ["MergeFunction", "Merger", "merge_joint_trajectories"]
+__all__ = ["MergeError", "MergeFunction", "Merger", "merge_joint_trajectories"]
 
-MergeFunction = Callable[[Sequence[SubTrajectory]], tuple[Any, Any]]
-"""Merges primitive solutions into ``(trajectory, end scene)``; raises ValueError on failure."""
+MergeFunction = Callable[[Sequence[SubTrajectory], bool], tuple[Any, Any]]
+"""Merges the children's primitive solutions: ``merge(parts, forward)``.
+
+``forward``: the children started from the same state (else they ended at the
+same state, planned backwards). Returns ``(trajectory, scene)``, ``scene`` being
+the merged motion's far side: its end scene forward, its start scene backward
+(None: the shared state's scene). Raises :class:`MergeError` (or ValueError)
+when the parts cannot be merged; the message becomes the failure's comment.
+The compiler passes a robot-aware one (``taskc.stages.merge_motions``).
+"""
 
 
-def merge_joint_trajectories(parts: Sequence[SubTrajectory]) -> tuple[Any, Any]:
-    """Merge untimed joint trajectories of disjoint joints waypoint by waypoint.
+class MergeError(ValueError):
+    """Parts that cannot be merged: why, and optionally the rejected motion and markers.
 
-    Shorter trajectories hold their last waypoint. The result is untimed; the end
-    scene is the first part's (a robot-aware merge function should combine scenes,
-    re-time and re-validate the result).
+    Args:
+        message: Why, e.g. the colliding pair of the merged motion.
+        trajectory: The merged motion that was rejected (shown with the failure).
+        markers: Markers of the failure (e.g. the colliding pair).
+    """
+
+    def __init__(self, message: str, trajectory: Any = None, markers: Sequence[Marker] = ()):
+        super().__init__(message)
+        self.trajectory = trajectory
+        self.markers = list(markers)
+
+
+def merge_joint_trajectories(
+    parts: Sequence[SubTrajectory], forward: bool = True
+) -> tuple[Any, Any]:
+    """Merge untimed joint trajectories of disjoint joints waypoint by waypoint (robot-free).
+
+    Shorter trajectories hold their last waypoint. The result is untimed and
+    unchecked, and the far-side scene is the first part's: only the robot-aware
+    merge function the compiler passes combines scenes, re-times and re-checks.
 
     Raises:
         ValueError: A part has no JointTrajectory, or joints overlap.
@@ -60,8 +85,8 @@ def merge_joint_trajectories(parts: Sequence[SubTrajectory]) -> tuple[Any, Any]:
         pad = np.repeat(traj.positions[-1:], length - traj.num_points, axis=0)
         columns.append(np.vstack([traj.positions, pad]))
     merged = JointTrajectory(tuple(names), np.hstack(columns))
-    end = parts[0].end
-    return merged, (end.scene if end is not None else None)
+    far = parts[0].end if forward else parts[0].start
+    return merged, (far.scene if far is not None else None)
 
 
 class Merger(ParallelContainerBase):
@@ -70,8 +95,8 @@ class Merger(ParallelContainerBase):
     Args:
         name: The container's name.
         stages: The children (propagators of one direction).
-        merge: Merges the children's primitive solutions (default:
-            ``merge_joint_trajectories``).
+        merge: Merges the children's primitive solutions (default: the robot-free
+            ``merge_joint_trajectories``; compiled tasks get a robot-aware one).
         **kwargs: Passed on to ``Stage``.
     """
 
@@ -133,9 +158,11 @@ class Merger(ParallelContainerBase):
     def _merge(self, external: InterfaceState, parts: list[SubTrajectory], forward: bool) -> None:
         markers = [m for p in parts for m in p.markers]
         try:
-            trajectory, scene = self.merge(parts)
+            trajectory, scene = self.merge(parts, forward)
         except ValueError as exc:
-            self._send_merged(external, SubTrajectory.failure(str(exc)), forward)
+            failure = SubTrajectory.failure(str(exc), getattr(exc, "trajectory", None))
+            failure.markers = [*markers, *getattr(exc, "markers", [])]
+            self._send_merged(external, failure, forward)
             return
         merged = SubTrajectory(trajectory, sum(p.cost for p in parts), "", markers)
         self._send_merged(external, merged, forward, scene)

@@ -3,19 +3,20 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from taskc.robot.model import RobotModel
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
-from taskc.solvers.base import Solver
+from taskc.solvers.base import PlannerSettings, Solver
 from taskc.solvers.constraints import OrientationConstraint, bind_constraints, full_state_problem
-from taskc.solvers.dense_check import check_trajectory
+from taskc.solvers.dense_check import DenseCheck, check_trajectory
 from taskc.solvers.finish import MAX_WAYPOINT_STEP, PATH_TOLERANCE, resample
 from taskc.timing import time_parameterize
 
-__all__ = ["incompatibility", "merge_parallel"]
+__all__ = ["MergedPaths", "incompatibility", "merge_parallel", "merge_paths"]
 
 
 def incompatibility(
@@ -83,31 +84,64 @@ def merge_parallel(
 ) -> tuple[JointTrajectory | None, str]:
     """Run the groups' paths in parallel as one trajectory, timed and densely re-checked.
 
-    Each path is re-parameterized by its own fraction of joint-space length, so
-    that all groups start and stop together; the union of their breakpoints is
-    kept. The result is timed with TOPPRA (the tightest scaling factors of the
-    planners) and checked in ``scene`` like every solver result, path
-    constraints included.
+    :func:`merge_paths` with the planners' settings.
 
     Returns:
         ``(trajectory over the union of joints, "")``, or ``(None, why not)``.
     """
+    merged = merge_paths(
+        scene, [t for _, t in parts], [s.settings for s, _ in parts], path_constraints
+    )
+    return merged.trajectory, merged.comment
+
+
+@dataclass(frozen=True)
+class MergedPaths:
+    """The result of :func:`merge_paths`.
+
+    Attributes:
+        trajectory: The timed, checked merged trajectory, or None on failure.
+        comment: Why it failed ("" on success).
+        rejected: On a failed dense check, the timed trajectory that failed it.
+        check: The dense check's verdict (None when timing failed first).
+    """
+
+    trajectory: JointTrajectory | None
+    comment: str = ""
+    rejected: JointTrajectory | None = None
+    check: DenseCheck | None = None
+
+
+def merge_paths(
+    scene: PlanningScene,
+    trajectories: Sequence[JointTrajectory],
+    settings: Sequence[PlannerSettings],
+    path_constraints: Sequence[OrientationConstraint] = (),
+) -> MergedPaths:
+    """Run paths of disjoint joints in parallel as one trajectory, timed and densely re-checked.
+
+    Each path is re-parameterized by its own fraction of joint-space length, so
+    that all of them start and stop together; the union of their breakpoints is
+    kept. The result is timed with TOPPRA (the tightest scaling factors of
+    ``settings``) and checked in ``scene`` (the other joints at ``scene.q``)
+    like every solver result, path constraints included. Its first and last
+    waypoints are the paths' first and last waypoints exactly.
+    """
     robot = scene.robot
     assert isinstance(robot, RobotModel)
     names: list[str] = []
-    for _, traj in parts:
+    for traj in trajectories:
         names.extend(traj.joint_names)
     idx = np.array(sorted(robot.joint_index(n) for n in names), dtype=np.int64)
     ordered = tuple(robot.joint_names[i] for i in idx)
-    fractions = [_fractions(traj.positions) for _, traj in parts]
+    fractions = [_fractions(traj.positions) for traj in trajectories]
     grid = np.unique(np.concatenate(fractions))
     path = np.zeros((len(grid), len(idx)))
     column = {int(i): k for k, i in enumerate(idx)}
-    for (_, traj), s in zip(parts, fractions, strict=True):
+    for traj, s in zip(trajectories, fractions, strict=True):
         cols = [column[robot.joint_index(n)] for n in traj.joint_names]
         for j, c in enumerate(cols):
             path[:, c] = np.interp(grid, s, traj.positions[:, j])
-    settings = [solver.settings for solver, _ in parts]
     timing = time_parameterize(
         JointTrajectory(ordered, path),
         robot.velocity_limits[idx],
@@ -117,8 +151,11 @@ def merge_parallel(
         path_tolerance=PATH_TOLERANCE,
     )
     if not timing.success:
-        return None, f"time parameterization failed: {timing.comment}"
+        return MergedPaths(None, f"time parameterization failed: {timing.comment}")
     timed = resample(timing, MAX_WAYPOINT_STEP)
+    positions = np.array(timed.positions)
+    positions[0], positions[-1] = path[0], path[-1]
+    timed = JointTrajectory(ordered, positions, timed.times, timed.velocities, timed.accelerations)
     check = check_trajectory(
         scene,
         timed.positions,
@@ -128,12 +165,8 @@ def merge_parallel(
         extra=full_state_problem(bind_constraints(path_constraints, scene, idx), idx),
     )
     if not check.ok:
-        return None, check.comment
-    positions = np.array(timed.positions)
-    positions[0], positions[-1] = path[0], path[-1]
-    return JointTrajectory(
-        ordered, positions, timed.times, timed.velocities, timed.accelerations
-    ), ""
+        return MergedPaths(None, check.comment, timed, check)
+    return MergedPaths(timed, "", None, check)
 
 
 def _fractions(positions: np.ndarray) -> np.ndarray:
