@@ -1,8 +1,9 @@
-"""``taskc view FILE.rrd``: open the rerun viewer on a recording."""
+"""``taskc view FILE.rrd``: open the rerun viewer on a recording, or serve it to a browser."""
 
 from __future__ import annotations
 
 import importlib.util
+import os
 import shutil
 import subprocess
 import sys
@@ -12,6 +13,11 @@ from typing import Annotated
 import typer
 
 from taskc.errors import ConfigError, TaskcError
+
+NO_DISPLAY = (
+    "no display to open the viewer on (neither DISPLAY nor WAYLAND_DISPLAY is set); "
+    "serve the recording to a browser instead: taskc view --web {file}"
+)
 
 
 def rerun_binary() -> str:
@@ -31,25 +37,68 @@ def rerun_binary() -> str:
     return found
 
 
+def require_display(file: Path) -> None:
+    """Raise unless a native window can be opened (Linux: an X11 or Wayland display).
+
+    Raises:
+        TaskcError: No display; the message points at ``--web``.
+    """
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        raise TaskcError(NO_DISPLAY.format(file=file))
+
+
 def spawn_viewer(binary: str, file: Path) -> int:
-    """Run the viewer on ``file`` until it is closed; its exit code."""
+    """Run the native viewer on ``file`` until it is closed; its exit code.
+
+    Raises:
+        TaskcError: There is no display to open it on.
+    """
+    require_display(file)
     return subprocess.call([binary, str(file)])
 
 
 def view(
     file: Annotated[Path, typer.Argument(help="A recording (plan.rrd).", show_default=False)],
+    web: Annotated[
+        bool,
+        typer.Option("--web", help="Serve the recording to a browser (no display needed)."),
+    ] = False,
+    port: Annotated[
+        int,
+        typer.Option("--port", help="With --web: the web viewer's HTTP port.", min=1, max=65535),
+    ] = 9090,
+    bind: Annotated[
+        str,
+        typer.Option("--bind", help="With --web: the address to listen on (0.0.0.0: all)."),
+    ] = "127.0.0.1",
 ) -> None:
     """Open the rerun viewer on a recording written by `taskc plan`.
 
     The file is checked first: a missing file or one that is not a rerun
-    recording is an error (exit code 1) and no viewer is started. Turn the
-    viewer's analytics off once with `rerun analytics disable`.
+    recording is an error (exit code 1) and no viewer is started. Without a
+    display (a robot's computer over SSH, a cluster node) use --web: it prints
+    the URL to open in a browser and serves until Ctrl-C or SIGTERM (exit
+    code 0). Turn the viewer's analytics off once with `rerun analytics disable`.
     """
     from taskc.record.rrd_reader import check_recording
+    from taskc.record.web_viewer import WebViewerAddress, serve_recording
+
+    def ready(address: WebViewerAddress) -> None:
+        typer.echo(f"serving {file} in rerun's web viewer; open {address.url}")
+        typer.echo(
+            f"(from another machine: ssh -L {address.web_port}:localhost:{address.web_port} "
+            f"-L {address.grpc_port}:localhost:{address.grpc_port} HOST; Ctrl-C stops)"
+        )
 
     try:
         check_recording(file)
         binary = rerun_binary()
+        if web:
+            code = serve_recording(binary, file, port=port, bind=bind, on_ready=ready)
+        else:
+            code = spawn_viewer(binary, file)
     except ConfigError as error:
         for d in error.diagnostics:
             print(f"{d.file}: error: {d.message}", file=sys.stderr)
@@ -57,6 +106,5 @@ def view(
     except TaskcError as error:
         print(f"error: {error}", file=sys.stderr)
         raise typer.Exit(1) from None
-    code = spawn_viewer(binary, file)
     if code:
         raise typer.Exit(code)
