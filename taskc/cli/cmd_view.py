@@ -82,6 +82,7 @@ def view(
     the URL to open in a browser and serves until Ctrl-C or SIGTERM (exit
     code 0). Turn the viewer's analytics off once with `rerun analytics disable`.
     """
+    from taskc.record.rerun_version import version_warning
     from taskc.record.rrd_reader import check_recording
     from taskc.record.web_viewer import WebViewerAddress, serve_recording
 
@@ -94,6 +95,9 @@ def view(
 
     try:
         check_recording(file)
+        warning = version_warning(file)
+        if warning:
+            print(f"warning: {warning}", file=sys.stderr)
         binary = rerun_binary()
         if web:
             code = serve_recording(binary, file, port=port, bind=bind, on_ready=ready)

@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
+import rerun as rr
 import rerun.blueprint as rrb
 from rerun.blueprint.encodings import TextLogColumn
 
@@ -22,6 +23,28 @@ SEGMENTS_ENTITY = "solution/segment"
 Vec3 = tuple[float, float, float]
 PLOT_ENTITY = "plots/joint_positions"
 """Joint positions (rad or m), one series per joint."""
+ENTITY_ROOT_FRAME = "tf#/"
+"""The root of rerun's implicit entity-path frames ("tf#/attempt/markers/...")."""
+ENTITY_FRAMES_ENTITY = "entity_frames"
+"""Holds the transform that joins the entity-path frames to the world frame."""
+
+
+def join_entity_frames(rec: rr.RecordingStream) -> None:
+    """Put rerun's implicit entity-path frames at the world frame (identity, static).
+
+    The 3D view shows the named frame ``world`` (the robot's and the objects'
+    frames hang below it). An entity without a ``CoordinateFrame`` of its own —
+    the IK ghost, the markers, and every marker entity at the attempts where it
+    is cleared — is in its implicit frame ``tf#/its/path``, whose root is not
+    ``world``: without this join the view reports "No transform path from …
+    to the view's target frame" for each of them. Marker positions are world
+    coordinates, so the join is the identity.
+    """
+    rec.log(
+        ENTITY_FRAMES_ENTITY,
+        rr.Transform3D(parent_frame=WORLD_FRAME, child_frame=ENTITY_ROOT_FRAME),
+        static=True,
+    )
 
 
 def camera_for(points: Sequence[Sequence[float]]) -> tuple[Vec3, Vec3]:

@@ -1,10 +1,15 @@
 """The end effector drawn at an IK target: meshes once, one pose and tint per attempt.
 
 MTC draws the end effector semi-transparent at every IK target, tinted red when
-IK failed. Here its visual meshes are logged once (static) in their own frames
-below ``ik_ghost``; per ``attempt`` entry only that frame's transform (scaled to
-zero when the attempt has no IK target) and the tint are sent. Imported only by
-the recorder.
+IK failed. Here its visual meshes are logged once below ``ik_ghost``, each with
+its fixed placement in the mounting link as an entity-path transform; per
+``attempt`` entry only the transform of ``ik_ghost`` (the mount's world pose,
+shrunk to :data:`HIDDEN_SCALE` when the attempt has no IK target) and the tint
+are sent. The meshes are logged on the ``attempt`` timeline (at its first
+index), so the solution timelines do not show them. Every ghost entity is in
+rerun's implicit entity-path frames, which the recorder joins to the world
+frame (``rerun_blueprint.join_entity_frames``), so the 3D view always finds a
+transform path to them. Imported only by the recorder.
 """
 
 from __future__ import annotations
@@ -21,7 +26,6 @@ import rerun as rr
 from numpy.typing import NDArray
 
 from taskc.record.rerun_markers import parse_pose
-from taskc.record.rerun_robot import WORLD_FRAME
 
 if TYPE_CHECKING:
     from taskc.robot.model import EndEffector, RobotModel
@@ -29,9 +33,14 @@ if TYPE_CHECKING:
 FloatArray = NDArray[np.float64]
 
 GHOST_ENTITY = "ik_ghost"
-"""Entity prefix of the end-effector meshes drawn at IK targets."""
-GHOST_FRAME = "ik_ghost"
-"""Named frame of the ghost's mounting link (the end effector's parent link)."""
+"""The ghost's mounting link (the end effector's parent link); its meshes are below it."""
+GHOST_TIMELINE = "attempt"
+"""The timeline the ghost appears on."""
+HIDDEN_SCALE = 1e-4
+"""Scale of the ghost at attempts without an IK target: a 20 cm hand becomes 20 µm.
+
+A zero scale would hide it completely but is an invalid transform for the viewer.
+"""
 FAILED_TINT = (255, 60, 60, 110)
 REACHED_TINT = (80, 200, 255, 90)
 
@@ -134,27 +143,21 @@ class EefGhost:
         mount = self.robot.fk(self.q, eef.parent_link)
         links = set(eef.links) | {eef.parent_link}
         visuals = [v for v in urdf_visuals(self.robot) if v.link in links]
+        first = [rr.TimeColumn(GHOST_TIMELINE, sequence=[0])]
         for i, visual in enumerate(visuals):
-            frame = f"{GHOST_FRAME}/{i}"
             placement = mount.actInv(self.robot.fk(self.q, visual.link)) * visual.origin
             xyzquat = _xyzquat(placement)
-            self.rec.log(
-                f"{GHOST_ENTITY}/frames/{i}",
-                rr.Transform3D(
-                    translation=xyzquat[:3],
-                    quaternion=rr.Quaternion(xyzw=xyzquat[3:]),
-                    parent_frame=GHOST_FRAME,
-                    child_frame=frame,
-                ),
-                static=True,
-            )
             entity = f"{GHOST_ENTITY}/{rr.escape_entity_path_part(f'{visual.link}_{i}')}"
-            media = _MEDIA[visual.path.suffix.lower()]
             self.rec.log(
                 entity,
-                rr.Asset3D(contents=visual.path.read_bytes(), media_type=media),
-                rr.CoordinateFrame(frame),
+                rr.Transform3D(translation=xyzquat[:3], quaternion=rr.Quaternion(xyzw=xyzquat[3:])),
                 static=True,
+            )
+            media = _MEDIA[visual.path.suffix.lower()]
+            self.rec.send_columns(
+                entity,
+                first,
+                rr.Asset3D.columns(blob=[visual.path.read_bytes()], media_type=[media]),
             )
             self.meshes.append(entity)
 
@@ -194,18 +197,16 @@ class EefGhost:
         """Pose (or hide) the ghost at each ``attempt`` index; tint it by outcome."""
         if not self.meshes or not indices:
             return
-        time = rr.TimeColumn("attempt", sequence=indices)
+        time = rr.TimeColumn(GHOST_TIMELINE, sequence=indices)
         rows = [_xyzquat(p) if p is not None else [0, 0, 0, 0, 0, 0, 1] for p in poses]
         table = np.asarray(rows, dtype=float)
-        shown = np.array([p is not None for p in poses], dtype=float)
+        scale = np.array([1.0 if p is not None else HIDDEN_SCALE for p in poses])
         columns = rr.Transform3D.columns(
             translation=table[:, :3],
             quaternion=table[:, 3:],
-            scale=np.repeat(shown[:, None], 3, axis=1),
-            parent_frame=[WORLD_FRAME] * len(rows),
-            child_frame=[GHOST_FRAME] * len(rows),
+            scale=np.repeat(scale[:, None], 3, axis=1),
         )
-        self.rec.send_columns(f"{GHOST_ENTITY}/mount", [time], columns)
+        self.rec.send_columns(GHOST_ENTITY, [time], columns)
         tints = [FAILED_TINT if f else REACHED_TINT for f in failed]
         for entity in self.meshes:
             self.rec.send_columns(entity, [time], rr.Asset3D.columns(albedo_factor=tints))

@@ -29,12 +29,14 @@ from taskc.record.rerun_blueprint import (
     STAGES_ENTITY,
     TREE_ENTITY,
     camera_for,
+    join_entity_frames,
     plan_blueprint,
 )
 from taskc.record.rerun_ghost import EefGhost
 from taskc.record.rerun_markers import RED, describe, marker_archetypes
 from taskc.record.rerun_robot import WORLD_FRAME, RobotTrack
 from taskc.record.rerun_scene import ObjectTrack, SceneTrack
+from taskc.record.rerun_version import record_versions
 from taskc.record.stage_tree import format_stage_tree
 
 if TYPE_CHECKING:
@@ -170,6 +172,7 @@ class _Recorder:
         self.trail_frame = _trail_frame(robot)
         self.world = rr.CoordinateFrame(WORLD_FRAME)
         self.batch = RowBatcher()
+        join_entity_frames(rec)
         self.ghost = EefGhost.for_robot(rec, robot, np.array(start_scene.q, dtype=float))
 
     # ------------------------------------------------------------ solutions
@@ -495,6 +498,7 @@ def record_plan(
         default_blueprint=plan_blueprint(timeline, robot.urdf_info.name, _camera(start_scene)),
     )
     try:
+        record_versions(rec)
         recorder = _Recorder(rec, robot, start_scene, max_attempts_per_stage)
         if planning_time_s is None:
             planning_time_s = getattr(task, "planning_time", None)

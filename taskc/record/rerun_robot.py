@@ -146,7 +146,7 @@ class RobotTrack:
         self.robot = robot
         with package_paths(list(robot.package_dirs)):
             self.tree = UrdfTree.from_file_path(str(robot.urdf_path), ROBOT_ENTITY)
-            self.tree.log_urdf_to_recording(rec)
+            self.tree.log_to_recording(rec)
         root = self.tree.root_link().name
         rec.log(
             "world_frame",
