@@ -7,11 +7,12 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from pathlib import Path
 
+from taskc.errors import ConfigError, TaskcError
 from taskc.export.csv_table import DEFAULT_RATE_HZ, interpolation_error_bound, write_csv
 from taskc.export.npz_arrays import write_npz
 from taskc.export.ros2 import write_ros2
 from taskc.export.timeline import ExportError, select_solution, solution_timeline
-from taskc.record.solution_file import read_solution_file
+from taskc.record.solution_file import SolutionDocument, read_solution_file
 
 
 class ExportFormat(StrEnum):
@@ -33,6 +34,27 @@ class ExportResult:
 
     paths: list[Path]
     notes: list[str] = field(default_factory=list)
+
+
+def _end_effectors(
+    document: SolutionDocument, base_dir: Path
+) -> tuple[dict[str, frozenset[str]] | None, list[str]]:
+    """The robot's end effectors with their groups' joints, found as ``taskc check`` finds it."""
+    from taskc.check.replay import load_document_robot
+
+    try:
+        robot, _ = load_document_robot(document, base_dir)
+    except TaskcError as error:
+        reason = str(error).splitlines()[0]
+        if isinstance(error, ConfigError) and error.diagnostics:
+            first = error.diagnostics[0]
+            reason = f"{first.path}: {first.message}" if first.path else first.message
+        return None, [f"note: gripper motions are not marked (robot not loaded: {reason})"]
+    found = {
+        name: frozenset(robot.group(eef.group).joint_names)
+        for name, eef in robot.end_effectors.items()
+    }
+    return found, []
 
 
 def _prepare_output(out: Path, fmt: ExportFormat) -> None:
@@ -78,7 +100,9 @@ def export_solution(
     timeline = solution_timeline(document, chosen)
     try:
         if fmt is ExportFormat.ROS2:
-            return ExportResult(write_ros2(target, document, chosen, solution))
+            end_effectors, notes = _end_effectors(document, Path(source).parent)
+            paths = write_ros2(target, document, chosen, solution, end_effectors)
+            return ExportResult(paths, notes)
         if fmt is ExportFormat.NPZ:
             write_npz(target, timeline, chosen)
             return ExportResult([target])

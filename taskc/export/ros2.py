@@ -4,14 +4,16 @@ The output directory holds, for every trajectory segment ``i`` of the
 solution, ``NNN_STAGE.yaml`` (``NNN`` the segment's index): the message as
 ``ros2 topic echo`` prints it, so ``ros2 topic pub TOPIC
 trajectory_msgs/msg/JointTrajectory "$(cat FILE)"`` sends it. ``sequence.yaml``
-lists every segment in execution order: motions (naming their file) and the
-scene events between them (attach, detach, allow/forbid collisions, objects
-added, removed or moved), each with its time on the solution's clock.
+lists every segment in execution order: motions and gripper motions (naming
+their file) and the scene events between them (attach, detach, allow/forbid
+collisions, objects added, removed or moved), each with its time on the
+solution's clock.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -87,10 +89,36 @@ def _dump(path: Path, data: dict[str, Any]) -> None:
     path.write_text(text, encoding="utf-8")
 
 
+MOTION_EVENTS = ("motion", "gripper")
+"""The events of ``sequence.yaml`` that have a trajectory file."""
+
+
+def end_effector_of(joints: list[str], end_effectors: Mapping[str, frozenset[str]]) -> str | None:
+    """The end effector whose group holds every one of ``joints``, or None."""
+    for name, group_joints in end_effectors.items():
+        if set(joints) <= group_joints:
+            return name
+    return None
+
+
 def write_ros2(
-    directory: Path, document: SolutionDocument, solution: PlannedSolution, index: int
+    directory: Path,
+    document: SolutionDocument,
+    solution: PlannedSolution,
+    index: int,
+    end_effectors: Mapping[str, frozenset[str]] | None = None,
 ) -> list[Path]:
-    """Write the motion files and ``sequence.yaml`` into ``directory``; the files written."""
+    """Write the motion files and ``sequence.yaml`` into ``directory``; the files written.
+
+    Args:
+        directory: The output folder (it exists).
+        document: The solution file.
+        solution: The solution to write.
+        index: Its index in the file.
+        end_effectors: The robot's end effectors and their groups' joints: a motion of
+            only such joints is a ``gripper`` event naming its end effector (None: the
+            robot is unknown, every motion is a ``motion``).
+    """
     steps_out: list[dict[str, Any]] = []
     messages: list[tuple[Path, dict[str, Any]]] = []
     digits = max(3, len(str(len(solution.segments) - 1)))
@@ -100,13 +128,16 @@ def write_ros2(
         if isinstance(segment, TrajectorySegment):
             name = f"{step.index:0{digits}d}_{slug(segment.stage)}.yaml"
             messages.append((directory / name, trajectory_message(segment)))
+            eef = end_effector_of(segment.joint_names, end_effectors or {})
             entry = {
-                "event": "motion",
+                "event": "motion" if eef is None else "gripper",
                 **entry,
                 "duration": segment.duration,
                 "file": name,
                 "joint_names": list(segment.joint_names),
             }
+            if eef is not None:
+                entry["end_effector"] = eef
         else:
             change = segment.scene_change.model_dump(mode="json", exclude_none=True)
             entry = {"event": segment.scene_change.kind, **entry, **change}
@@ -149,7 +180,7 @@ class Ros2Export:
 
     Attributes:
         sequence: ``sequence.yaml`` as parsed.
-        motions: The trajectory of every ``motion`` step, in order.
+        motions: The trajectory of every ``motion`` and ``gripper`` step, in order.
     """
 
     sequence: dict[str, Any]
@@ -212,6 +243,6 @@ def read_ros2(directory: str | os.PathLike[str]) -> Ros2Export:
     motions = [
         read_trajectory(folder / str(step["file"]))
         for step in sequence.get("steps", [])
-        if isinstance(step, dict) and step.get("event") == "motion"
+        if isinstance(step, dict) and step.get("event") in MOTION_EVENTS
     ]
     return Ros2Export(sequence, motions)

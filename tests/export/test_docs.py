@@ -34,4 +34,4 @@ def test_commands_and_script(planned: Path, tmp_path: Path) -> None:
         [sys.executable, "-c", script], cwd=tmp_path, capture_output=True, text=True, timeout=120
     )
     assert result.returncode == 0, result.stderr
-    assert result.stdout.splitlines()[0].startswith("motion ('panda_finger_joint1',)")
+    assert result.stdout.splitlines()[0].startswith("gripper ('panda_finger_joint1',)")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -12,6 +13,7 @@ from taskc.export.csv_table import read_csv
 from taskc.export.npz_arrays import read_npz
 from taskc.export.ros2 import read_ros2
 from taskc.record.solution_file import SolutionDocument, TrajectorySegment
+from taskc.robot.loader import bundled_robots
 
 from .conftest import taskc
 
@@ -63,6 +65,20 @@ def test_ros2_round_trip(planned: Path, document: SolutionDocument, tmp_path: Pa
     assert [s["stage"] for s in steps] == [s.stage for s in segments]
     events = [s["event"] for s in steps]
     assert "attach" in events and "detach" in events and "allow_collisions" in events
+    # The hand's motions are gripper events: closing before the attach, opening before the detach.
+    grippers = [s for s in steps if s["event"] == "gripper"]
+    assert [s["stage"] for s in grippers] == [
+        "open hand",
+        "pick object/close hand",
+        "place object/open hand",
+    ]
+    assert all(
+        s["end_effector"] == "hand" and s["joint_names"] == ["panda_finger_joint1"]
+        for s in grippers
+    )
+    assert steps.index(grippers[1]) < events.index("attach")
+    assert steps.index(grippers[2]) < events.index("detach")
+    assert all(s["event"] == "motion" for s in steps if "file" in s and s not in grippers)
     assert events.index("attach") < events.index("detach")
     attach = steps[events.index("attach")]
     change = segments[events.index("attach")].scene_change
@@ -192,3 +208,19 @@ def test_bad_output_paths(planned: Path, tmp_path: Path) -> None:
     result = taskc("export", planned, "--format", "ros2", "--out", tmp_path / "file")
     assert result.returncode == 1
     assert "is a file; --format ros2 writes a folder" in result.stderr
+
+
+@pytest.mark.slow
+def test_ros2_without_the_robot_marks_no_gripper(planned: Path, tmp_path: Path) -> None:
+    data = json.loads(planned.read_text())
+    data["robot"] = {"name": "nobot"}
+    source = tmp_path / "solution.json"
+    source.write_text(json.dumps(data))
+    result = taskc("export", source, "--format", "ros2", "--out", tmp_path / "ros2")
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.splitlines()[0] == (
+        "note: gripper motions are not marked (robot not loaded: robot.name: 'nobot' is not a "
+        f"bundled robot ({', '.join(bundled_robots())}); give robot.config)"
+    )
+    events = {s["event"] for s in read_ros2(tmp_path / "ros2").sequence["steps"]}
+    assert "gripper" not in events and "motion" in events
