@@ -14,11 +14,12 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
+from taskc.spec.files import read_bytes
 
 FORMAT = "taskc.robot-names/1"
 
@@ -107,17 +108,30 @@ def _cache_file(config: Path) -> Path:
 
 
 def _read(cache: Path) -> RobotNames | None:
+    """The cached names, or None when the cache is missing, stale or not what was written."""
     try:
-        data = json.loads(cache.read_text(encoding="utf-8"))
-        if data.get("format") != FORMAT:
+        data = json.loads(read_bytes(cache))
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
             return None
         for name, mtime, size in data["sources"]:
             st = os.stat(name)
             if st.st_mtime_ns != mtime or st.st_size != size:
                 return None
-        return RobotNames(**data["names"])
-    except (OSError, ValueError, KeyError, TypeError):
+        names = data["names"]
+        return RobotNames(**names) if _well_formed(names) else None
+    except (OSError, ValueError, KeyError, TypeError, RecursionError):
         return None
+
+
+def _well_formed(names: Any) -> bool:
+    """Whether cached names have every field of :class:`RobotNames`, each of the right kind."""
+    if not isinstance(names, dict):
+        return False
+    kinds = {"str": str, "dict": dict, "list": list}
+    expected = {f.name: kinds[str(f.type).partition("[")[0]] for f in fields(RobotNames)}
+    return set(names) == set(expected) and all(
+        isinstance(names[k], kind) for k, kind in expected.items()
+    )
 
 
 def _from_model(config: Path) -> tuple[RobotNames, list[Path]]:

@@ -6,7 +6,8 @@ from pathlib import Path
 from typing import NoReturn
 
 from taskc.errors import Diagnostic, RobotConfigError
-from taskc.robot.yamlmarks import MarkedDocument, YamlPath, format_path
+from taskc.spec.loader import LoadedDocument
+from taskc.spec.source import SourceMap, YamlPath, format_path
 
 
 class Reporter:
@@ -14,18 +15,18 @@ class Reporter:
 
     Attributes:
         path: The config file.
-        doc: Its parsed document (set once parsed).
+        doc: Its parsed document (set once parsed): the data and the marks of its nodes.
         diagnostics: Everything found so far.
     """
 
     def __init__(self, path: Path) -> None:
         self.path = path
-        self.doc = MarkedDocument(None, {})
+        self.doc = LoadedDocument(str(path), None, SourceMap(str(path)))
         self.diagnostics: list[Diagnostic] = []
 
     def error(self, at: YamlPath, message: str) -> None:
         """Record an error at a YAML path of the config."""
-        mark = self.doc.mark(at)
+        mark = self.doc.marks.locate(at, key=True)
         self.diagnostics.append(
             Diagnostic(str(self.path), mark.line, mark.column, format_path(at), message)
         )

@@ -5,13 +5,12 @@ from __future__ import annotations
 import threading
 from pathlib import Path
 
-import yaml
-
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
 from taskc.robot import resources, semantics, sources
 from taskc.robot.collision import build_collision_model
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.model import RobotModel
+from taskc.spec.loader import load_yaml
 
 _cache: dict[Path, RobotModel] = {}
 _lock = threading.Lock()
@@ -129,9 +128,5 @@ def _build(path: Path) -> RobotModel:
 
 def read_description(name: str) -> str:
     """The ``description`` line of a bundled config, read without building the robot."""
-    path = resources.bundled_dir() / f"{name}.yaml"
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
-        return ""
+    data = load_yaml(resources.bundled_dir() / f"{name}.yaml", includes=False).data
     return str(data.get("description", "")) if isinstance(data, dict) else ""

@@ -12,7 +12,7 @@ from taskc.robot.config import RobotConfig
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.model import EndEffector, FloatArray, Group, MimicJoint, NamedState, ToolFrame
 from taskc.robot.urdf import UrdfInfo
-from taskc.robot.yamlmarks import YamlPath
+from taskc.spec.source import YamlPath
 
 
 @dataclass

@@ -6,7 +6,6 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pinocchio as pin
-import yaml
 from pydantic import BaseModel, ValidationError
 
 from taskc.errors import closest, unknown_name
@@ -14,21 +13,18 @@ from taskc.robot import resources
 from taskc.robot.config import PackageFile, RobotConfig
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.urdf import SrdfInfo, UrdfInfo, read_srdf, read_urdf
-from taskc.robot.yamlmarks import YamlPath, load_marked_file
+from taskc.spec.diagnostics import simple_message
+from taskc.spec.loader import load_yaml
+from taskc.spec.source import YamlPath
 
 
 def parse_config(report: Reporter) -> RobotConfig:
     """Parse and validate the config file; sets ``report.doc`` for located errors."""
     path = report.path
-    try:
-        report.doc = load_marked_file(path)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line, col = (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
-        problem = getattr(exc, "problem", None) or str(exc)
-        report.fail(path, f"invalid YAML: {problem}", line, col)
-    except (OSError, UnicodeDecodeError) as exc:
-        report.fail(path, f"cannot read the robot config: {exc}")
+    report.doc = load_yaml(path, includes=False)
+    if not report.doc.ok:
+        report.diagnostics.extend(report.doc.diagnostics)
+        report.raise_if_any()
     if not isinstance(report.doc.data, dict):
         report.error((), "a robot config must be a mapping (name, urdf, groups, ...)")
         report.raise_if_any()
@@ -37,7 +33,7 @@ def parse_config(report: Reporter) -> RobotConfig:
     except ValidationError as exc:
         for err in exc.errors():
             loc = tuple(p for p in err["loc"] if not _is_union_tag(p))
-            message = str(err["msg"]).removeprefix("Value error, ")
+            message = simple_message(err) or str(err["msg"]).removeprefix("Value error, ")
             if err["type"] == "extra_forbidden":
                 message = "unknown key; " + _valid_keys(loc)
             elif err["type"] == "missing":

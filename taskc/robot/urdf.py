@@ -6,6 +6,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from taskc.spec.files import read_bytes
+
 
 @dataclass(frozen=True)
 class UrdfJoint:
@@ -66,8 +68,9 @@ def read_urdf(path: Path) -> UrdfInfo:
 
     Raises:
         ET.ParseError: When the file is not well-formed XML.
+        OSError: When it cannot be read (or is not a regular file of at most 16 MB).
     """
-    text = path.read_text(encoding="utf-8")
+    text = read_bytes(path).decode("utf-8")
     root = ET.fromstring(text)
     links = tuple(link.get("name", "") for link in root.findall("link"))
     joints: dict[str, UrdfJoint] = {}
@@ -106,8 +109,9 @@ def read_srdf(path: Path) -> SrdfInfo:
 
     Raises:
         ET.ParseError: When the file is not well-formed XML.
+        OSError: When it cannot be read (or is not a regular file of at most 16 MB).
     """
-    root = ET.fromstring(path.read_text(encoding="utf-8"))
+    root = ET.fromstring(read_bytes(path).decode("utf-8"))
     pairs = tuple((e.get("link1", ""), e.get("link2", "")) for e in root.iter("disable_collisions"))
     passive = tuple(e.get("name", "") for e in root.iter("passive_joint"))
     return SrdfInfo(pairs, passive)

@@ -150,6 +150,12 @@ _SIMPLE = {
 }
 
 
+def simple_message(error: ErrorDetails) -> str | None:
+    """The message of a scalar type error (``expected a number, got 'yes'``), if it is one."""
+    template = _SIMPLE.get(error["type"])
+    return None if template is None else template.format(input=describe(error["input"]))
+
+
 def _stage_message(value: Any) -> tuple[str, bool]:
     """Message for an input that is not a stage, and whether it points at the first key."""
     if not isinstance(value, dict):

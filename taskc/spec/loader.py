@@ -24,44 +24,63 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import yaml
+from yaml.composer import Composer
+from yaml.resolver import BaseResolver
 
 from taskc.errors import Diagnostic
+from taskc.safetext import quote
+from taskc.spec.files import MAX_FILE_BYTES, FileMissing, FileRefused, confine, read_bytes
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
 
 MAX_DEPTH = 64
 """Deepest nesting of mappings and sequences accepted."""
 
-MAX_NODES = 200_000
-"""Most nodes a document may expand to (anchors and aliases included)."""
+MAX_NODES = 50_000
+"""Most nodes a document may hold, and expand to through its aliases (tasks hold < 1,000)."""
 
 MAX_INCLUDE_DEPTH = 16
 """Deepest chain of nested includes."""
 
+__all__ = [
+    "MAX_DEPTH",
+    "MAX_FILE_BYTES",
+    "MAX_INCLUDE_DEPTH",
+    "MAX_NODES",
+    "LoadedDocument",
+    "load_yaml",
+]
+
 _TAG = "tag:yaml.org,2002:"
 
+CParser: Any = None
+"""libyaml's parser, when PyYAML was built with it."""
+if yaml.__with_libyaml__:
+    from yaml import cyaml
 
-class _Loader(yaml.SafeLoader):
-    """PyYAML's parser and composer with YAML 1.2 core-schema implicit types."""
+    CParser = getattr(cyaml, "CParser", None)
+
+
+class _Resolver(BaseResolver):
+    """YAML 1.2 core-schema implicit types (not PyYAML's YAML 1.1 defaults)."""
 
     yaml_implicit_resolvers: dict[Any, Any] = {}  # noqa: RUF012 (PyYAML's class-level API)
 
 
-_Loader.add_implicit_resolver(
+_Resolver.add_implicit_resolver(
     _TAG + "null", re.compile(r"^(?:~|null|Null|NULL|)$"), ["~", "n", "N", ""]
 )
-_Loader.add_implicit_resolver(
+_Resolver.add_implicit_resolver(
     _TAG + "bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
 )
-_Loader.add_implicit_resolver(
+_Resolver.add_implicit_resolver(
     _TAG + "int",
     re.compile(r"^(?:[-+]?[0-9][0-9_]*|0o[0-7_]+|0x[0-9a-fA-F_]+)$"),
     list("-+0123456789"),
 )
-_Loader.add_implicit_resolver(
+_Resolver.add_implicit_resolver(
     _TAG + "float",
     re.compile(
         r"^(?:[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)(?:[eE][-+]?[0-9]+)?"
@@ -69,7 +88,78 @@ _Loader.add_implicit_resolver(
     ),
     list("-+.0123456789"),
 )
-_Loader.add_implicit_resolver(_TAG + "merge", re.compile(r"^(?:<<)$"), ["<"])
+_Resolver.add_implicit_resolver(_TAG + "merge", re.compile(r"^(?:<<)$"), ["<"])
+
+
+class _LimitExceeded(Exception):
+    """The document is nested too deeply or holds too many nodes."""
+
+    def __init__(self, mark: Any, message: str) -> None:
+        super().__init__(message)
+        self.line = mark.line + 1 if mark is not None else 1
+        self.column = mark.column + 1 if mark is not None else 1
+        self.message = message
+
+
+class _LimitedComposer(Composer):
+    """PyYAML's composer, stopping at :data:`MAX_DEPTH` levels and :data:`MAX_NODES` nodes.
+
+    The limits are enforced while the node graph is built, so neither a deeply
+    nested document (no ``RecursionError``) nor a huge one (no memory blow-up)
+    gets far.
+    """
+
+    _depth = 0
+    _count = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        self._count += 1
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH + 1:
+                mark = self.peek_event().start_mark  # type: ignore[attr-defined]
+                raise _LimitExceeded(mark, f"nested deeper than {MAX_DEPTH} levels")
+            if self._count > MAX_NODES:
+                mark = self.peek_event().start_mark  # type: ignore[attr-defined]
+                raise _LimitExceeded(mark, f"document too large (more than {MAX_NODES} nodes)")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+class _PyLoader(
+    _LimitedComposer, yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser, _Resolver
+):
+    """PyYAML's pure-Python parser (the clearest messages), limited composer, core schema."""
+
+    def __init__(self, text: str) -> None:
+        yaml.reader.Reader.__init__(self, text)
+        yaml.scanner.Scanner.__init__(self)
+        yaml.parser.Parser.__init__(self)
+        _LimitedComposer.__init__(self)
+        _Resolver.__init__(self)
+
+
+_FAST_PARSE_CHARS = 256 * 1024
+"""Texts longer than this are parsed by libyaml (several times faster, terser messages)."""
+
+
+def _loader(text: str) -> Any:
+    """The parser for ``text``: PyYAML's for ordinary files, libyaml's for large ones."""
+    if CParser is not None and len(text) > _FAST_PARSE_CHARS:
+        return _CLoader(text)
+    return _PyLoader(text)
+
+
+if CParser is not None:
+
+    class _CLoader(_LimitedComposer, CParser, _Resolver):
+        """libyaml's parser, the limited composer, the core-schema resolver."""
+
+        def __init__(self, text: str) -> None:
+            CParser.__init__(self, text)
+            _LimitedComposer.__init__(self)
+            _Resolver.__init__(self)
 
 
 @dataclass
@@ -96,18 +186,34 @@ class LoadedDocument:
         return not any(d.severity == "error" for d in self.diagnostics)
 
 
-def load_yaml(path: str | os.PathLike[str], text: str | None = None) -> LoadedDocument:
+def load_yaml(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    root: str | os.PathLike[str] | None = None,
+    includes: bool = True,
+) -> LoadedDocument:
     """Load a YAML file into plain data and a source map; never raises on bad input.
+
+    Every YAML file taskc reads (task files, their includes, scene files, robot
+    configs) goes through here, so all of them share the YAML 1.2 core schema,
+    the duplicate-key check and the limits: :data:`MAX_FILE_BYTES`,
+    :data:`MAX_DEPTH`, :data:`MAX_NODES` (aliases expanded) and
+    :data:`MAX_INCLUDE_DEPTH`.
 
     Args:
         path: The file to read (also the name used in diagnostics).
         text: The file's content, to load text that is not on disk (tests, editors).
+        root: The directory includes must stay in (default: the directory of ``path``).
+        includes: Resolve ``{include: FILE}`` and ``scene: FILE.yaml`` (task files);
+            with False they are plain data (robot configs and other files).
 
     Returns:
         The document, its marks and every diagnostic found.
     """
     file = os.fspath(path)
-    builder = _Builder(file)
+    top = os.fspath(root) if root is not None else (os.path.dirname(file) or ".")
+    builder = _Builder(file, top if includes else None)
     if text is None:
         text = builder.read(file, None, ())
     if text is not None:
@@ -154,13 +260,19 @@ def _describe_yaml_error(error: yaml.YAMLError, text: str) -> tuple[int, int, st
 
 
 class _Builder:
-    """Walks composed YAML nodes into plain data, recording marks and problems."""
+    """Walks composed YAML nodes into plain data, recording marks and problems.
 
-    def __init__(self, file: str) -> None:
+    Args:
+        file: The top-level file.
+        root: The directory includes must stay in; None when includes are not resolved.
+    """
+
+    def __init__(self, file: str, root: str | None) -> None:
         self.data: Any = None
         self.marks = SourceMap(file)
         self.diagnostics: list[Diagnostic] = []
         self.includes: list[str] = []
+        self.root = root
         self._nodes = 0
         self._too_big = False
 
@@ -173,24 +285,22 @@ class _Builder:
 
     # -- files -------------------------------------------------------------------------
 
-    def read(self, file: str, at: Mark | None, path: YamlPath) -> str | None:
-        """Read a file's text, or record why it cannot be read."""
+    def read(self, file: str, at: Mark | None, path: YamlPath, shown: str = "") -> str | None:
+        """Read a file's text, or record why it cannot be read (never its content)."""
         where = at or Mark(file, 0, 0)
+        what = f"cannot include {quote(shown)}: it" if shown else f"{quote(file, 200)}"
         try:
-            raw = Path(file).read_bytes()
-        except FileNotFoundError:
-            self.error(where, path, f"no such file: '{file}'")
+            raw = read_bytes(file)
+        except FileMissing:
+            self.error(where, path, f"no such file: {quote(shown or file, 200)}")
             return None
-        except IsADirectoryError:
-            self.error(where, path, f"'{file}' is a directory, not a YAML file")
-            return None
-        except OSError as exc:
-            self.error(where, path, f"cannot read '{file}': {exc.strerror or exc}")
+        except FileRefused as refused:
+            self.error(where, path, f"{what} {refused}")
             return None
         try:
             return raw.decode("utf-8-sig")
         except UnicodeDecodeError as exc:
-            self.error(where, path, f"'{file}' is not UTF-8 text (byte {exc.start})")
+            self.error(where, path, f"{what} is not UTF-8 text (byte {exc.start})")
             return None
 
     def load_text(
@@ -198,16 +308,19 @@ class _Builder:
     ) -> Any:
         """Parse one file's text and build its data at ``path``."""
         try:
-            loader = _Loader(text)
+            loader = _loader(text)
             try:
                 node = loader.get_single_node()
             finally:
                 loader.dispose()
+        except _LimitExceeded as exc:
+            self.diagnostics.append(Diagnostic(file, exc.line, exc.column, "", exc.message))
+            return None
         except yaml.YAMLError as exc:
             line, col, message = _describe_yaml_error(exc, text)
             self.diagnostics.append(Diagnostic(file, line, col, "", message))
             return None
-        except RecursionError:
+        except RecursionError:  # pragma: no cover - the composer stops at MAX_DEPTH first
             self.diagnostics.append(Diagnostic(file, 1, 1, "", "invalid YAML: nested too deeply"))
             return None
         if node is None:
@@ -219,20 +332,27 @@ class _Builder:
         self, target: str, file: str, node: yaml.Node, path: YamlPath, stack: tuple[str, ...]
     ) -> Any:
         """Load an included file in place of ``node`` (whose value names it)."""
+        assert self.root is not None  # includes are resolved only with a root
         at = _mark(file, node)
-        resolved = os.path.normpath(os.path.join(os.path.dirname(file), target))
+        try:
+            resolved = confine(target, os.path.dirname(file), self.root)
+        except FileRefused as refused:
+            self.error(at, path, f"cannot include {quote(target)}: it {refused}")
+            return None
         key = os.path.realpath(resolved)
         if key in stack:
-            self.error(at, path, f"include cycle: '{target}' is already being included")
+            self.error(at, path, f"include cycle: {quote(target)} is already being included")
             return None
         if len(stack) >= MAX_INCLUDE_DEPTH:
             self.error(at, path, f"includes nested deeper than {MAX_INCLUDE_DEPTH} files")
             return None
-        if not os.path.exists(resolved):
-            where = "" if resolved == os.path.normpath(target) else f" (looked for '{resolved}')"
-            self.error(at, path, f"cannot include '{target}': no such file{where}")
+        if not os.path.lexists(resolved):
+            where = ""
+            if resolved != os.path.normpath(target):
+                where = f" (looked for {quote(resolved, 200)})"
+            self.error(at, path, f"cannot include {quote(target)}: no such file{where}")
             return None
-        text = self.read(resolved, at, path)
+        text = self.read(resolved, at, path, shown=target)
         if text is None:
             return None
         self.includes.append(resolved)
@@ -324,7 +444,7 @@ class _Builder:
         """Build a mapping: includes, merge keys (``<<``), duplicate-key checks."""
         pairs = node.value
         # {include: path} is replaced by the file's content.
-        if len(pairs) == 1:
+        if len(pairs) == 1 and self.root is not None:
             key, value = pairs[0]
             if isinstance(key, yaml.ScalarNode) and key.value == "include":
                 if isinstance(value, yaml.ScalarNode) and value.tag == _TAG + "str" and value.value:
@@ -360,7 +480,8 @@ class _Builder:
             child = (*path, text)
             self.marks.keys[child] = _mark(file, key)
             if (
-                text == "scene"
+                self.root is not None
+                and text == "scene"
                 and isinstance(value, yaml.ScalarNode)
                 and value.tag == _TAG + "str"
                 and value.value.endswith((".yaml", ".yml"))
