@@ -11,6 +11,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass
 from typing import Literal
 
+from taskc.safetext import printable, quote, shorten
+
 Severity = Literal["error", "warning"]
 
 
@@ -35,9 +37,10 @@ class Diagnostic:
     severity: Severity = "error"
 
     def __str__(self) -> str:
+        """``FILE:LINE:COL: error: PATH: MESSAGE`` on one line, control characters escaped."""
         where = f"{self.file}:{self.line}:{self.column}"
         path = f"{self.path}: " if self.path else ""
-        return f"{where}: {self.severity}: {path}{self.message}"
+        return printable(f"{where}: {self.severity}: {path}{self.message}")
 
     def to_dict(self) -> dict[str, object]:
         """The JSON form used by ``taskc validate --json``."""
@@ -99,8 +102,8 @@ def unknown_name(kind: str, name: str, choices: Iterable[str]) -> str:
     valid = sorted(set(choices))
     guess = closest(name, valid)
     if guess is not None:
-        return f"unknown {kind} '{name}' (did you mean '{guess}'?)"
+        return f"unknown {kind} {quote(name)} (did you mean '{guess}'?)"
     if not valid:
-        return f"unknown {kind} '{name}' (none are defined)"
-    shown = ", ".join(valid[:12]) + (", ..." if len(valid) > 12 else "")
-    return f"unknown {kind} '{name}'; valid: {shown}"
+        return f"unknown {kind} {quote(name)} (none are defined)"
+    shown = ", ".join(shorten(v) for v in valid[:12]) + (", ..." if len(valid) > 12 else "")
+    return f"unknown {kind} {quote(name)}; valid: {shown}"

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from taskc.cli.common import echo
 from taskc.errors import ConfigError, Diagnostic, TaskcError
 
 
@@ -39,19 +39,19 @@ def check(
         report = check_solution_file(file, solution)
     except ConfigError as error:
         for d in error.diagnostics:
-            print(_location(d), file=sys.stderr)
-        print(f"{file}: not checked: the file is invalid", file=sys.stderr)
+            echo(_location(d), err=True)
+        echo(f"{file}: not checked: the file is invalid", err=True)
         raise typer.Exit(1) from None
     except TaskcError as error:
-        print(f"{file}: error: {error}", file=sys.stderr)
+        echo(f"{file}: error: {error}", err=True)
         raise typer.Exit(1) from None
     except Exception as error:  # a bug, not the file's fault: still no traceback for users
-        print(
+        echo(
             f"{file}: internal error while checking: {type(error).__name__}: {error}",
-            file=sys.stderr,
+            err=True,
         )
         raise typer.Exit(1) from None
     for line in report.lines():
-        typer.echo(line)
+        echo(line)
     if not report.ok:
         raise typer.Exit(1)

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from taskc.cli.common import echo
 from taskc.errors import ConfigError
 
 
@@ -40,7 +40,7 @@ def inspect(
         for d in error.diagnostics:
             where = f"{d.file}:{d.line}:{d.column}" if d.line else d.file
             path = f"{d.path}: " if d.path else ""
-            print(f"{where}: error: {path}{d.message}", file=sys.stderr)
+            echo(f"{where}: error: {path}{d.message}", err=True)
         raise typer.Exit(1) from None
     for line in lines:
-        typer.echo(line)
+        echo(line)

@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from taskc.cli.common import RootOption, echo
+
 if TYPE_CHECKING:
     from taskc.compiler.build import CompiledTask
     from taskc.core.task import Task
@@ -54,7 +56,7 @@ def out_dir_problem(out: Path) -> str | None:
 
 
 def _err(message: str) -> None:
-    print(message, file=sys.stderr)
+    echo(message, err=True)
 
 
 class _Interrupt:
@@ -93,11 +95,11 @@ class _Interrupt:
             self._installed = False
 
 
-def _validate(file: Path) -> None:
+def _validate(file: Path, root: Path | None = None) -> None:
     """Print every diagnostic of ``file``; exit 1 when one is an error."""
     from taskc.compiler.validation import validate_task_file
 
-    diagnostics = validate_task_file(file)
+    diagnostics = validate_task_file(file, root=root)
     for d in diagnostics:
         _err(str(d))
     errors = sum(1 for d in diagnostics if d.severity == "error")
@@ -106,7 +108,7 @@ def _validate(file: Path) -> None:
         raise typer.Exit(EXIT_INVALID)
 
 
-def _compile(file: Path, seed: int | None) -> CompiledTask:
+def _compile(file: Path, seed: int | None, root: Path | None = None) -> CompiledTask:
     """Load and compile ``file``; an error the validation did not catch still exits 1."""
     from taskc.cli.common import report
     from taskc.compiler.build import compile_task
@@ -114,7 +116,7 @@ def _compile(file: Path, seed: int | None) -> CompiledTask:
     from taskc.spec import load_task
 
     try:
-        return compile_task(load_task(file), seed=seed)
+        return compile_task(load_task(file, root=root), seed=seed)
     except TaskcError as error:
         report(error)
         raise typer.Exit(EXIT_INVALID) from None
@@ -198,7 +200,7 @@ def _record(compiled: CompiledTask, out: Path, planning_time: float) -> Path | N
         target.unlink(missing_ok=True)
         return None
     size = info.num_bytes / 1e6
-    typer.echo(f"wrote {target} ({size:.1f} MB, {info.seconds:.2f} s)")
+    echo(f"wrote {target} ({size:.1f} MB, {info.seconds:.2f} s)")
     return target
 
 
@@ -266,6 +268,7 @@ def plan(
     view: Annotated[
         bool, typer.Option("--view", help="Open the rerun viewer on plan.rrd when done.")
     ] = False,
+    root: RootOption = None,
 ) -> None:
     """Plan a task and write solution.json (and the plan.rrd recording).
 
@@ -276,7 +279,7 @@ def plan(
     input, 130 when interrupted.
     """
     try:
-        _run(file, max_solutions, timeout, seed, out, record=not no_record, view=view)
+        _run(file, max_solutions, timeout, seed, out, record=not no_record, view=view, root=root)
     except KeyboardInterrupt:
         _err("interrupted")
         raise typer.Exit(EXIT_INTERRUPTED) from None
@@ -291,18 +294,19 @@ def _run(
     *,
     record: bool,
     view: bool,
+    root: Path | None = None,
 ) -> None:
     """The command: validate, check --out, compile, plan, write, report; exits with the code."""
     from taskc.spec import load_task
 
-    _validate(file)
-    spec = load_task(file).spec  # valid: the validation loaded it already
+    _validate(file, root)
+    spec = load_task(file, root=root).spec  # valid: the validation loaded it already
     target = out if out is not None else Path("taskc-out") / slug(spec.task)
     problem = out_dir_problem(target)
     if problem is not None:
         _err(f"error: --out: {problem}; nothing planned")
         raise typer.Exit(EXIT_INVALID)
-    compiled = _compile(file, seed)
+    compiled = _compile(file, seed, root)
     limit = spec.max_solutions if max_solutions is None else max_solutions
     budget = spec.timeout if timeout is None else timeout
     outcome, interrupts = _plan(compiled.task, limit, budget)
@@ -335,15 +339,15 @@ def _finish(
         _err(f"error: cannot write {target / SOLUTION_FILE}: {error}")
         raise typer.Exit(EXIT_INVALID) from None
     shown = min(task.num_solutions, limit) if limit else task.num_solutions
-    typer.echo(format_stage_tree(task.statistics(), root_name=task.name))
-    typer.echo(_summary(task, outcome, planning_time, shown))
+    echo(format_stage_tree(task.statistics(), root_name=task.name))
+    echo(_summary(task, outcome, planning_time, shown))
     if not task.num_solutions:
         explanation = task.explain_failure()
         if explanation:
-            typer.echo(explanation)
+            echo(explanation)
         elif outcome == "timed out" and budget is not None:
-            typer.echo(f"no stage failed within the timeout of {budget:g} s: give it more time")
-    typer.echo(f"wrote {written}")
+            echo(f"no stage failed within the timeout of {budget:g} s: give it more time")
+    echo(f"wrote {written}")
     stale = target / RECORDING_FILE
     if not record:
         if stale.exists():

@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import guarded
+from taskc.cli.common import echo, guarded
 
 
 @guarded
@@ -24,24 +24,24 @@ def robots(
         names = bundled_robots()
         width = max((len(n) for n in names), default=0)
         for robot_name in names:
-            typer.echo(f"{robot_name:<{width}}  {read_description(robot_name)}")
+            echo(f"{robot_name:<{width}}  {read_description(robot_name)}")
         return
     robot = load_robot(name)
-    typer.echo(f"{robot.name}: {robot.description}")
-    typer.echo(f"  config: {robot.config_path}")
-    typer.echo(f"  urdf:   {robot.urdf_path}")
+    echo(f"{robot.name}: {robot.description}")
+    echo(f"  config: {robot.config_path}")
+    echo(f"  urdf:   {robot.urdf_path}")
     if robot.srdf_path is not None:
-        typer.echo(f"  srdf:   {robot.srdf_path}")
-    typer.echo(f"  state: {robot.nq} variables: {', '.join(robot.joint_names)}")
+        echo(f"  srdf:   {robot.srdf_path}")
+    echo(f"  state: {robot.nq} variables: {', '.join(robot.joint_names)}")
     if robot.mimic_joints:
         mimics = ", ".join(
             f"{m.name} = {m.multiplier:g}·{m.primary}" + (f" + {m.offset:g}" if m.offset else "")
             for m in robot.mimic_joints.values()
         )
-        typer.echo(f"  mimic joints: {mimics}")
+        echo(f"  mimic joints: {mimics}")
     if robot.passive_joints:
-        typer.echo(f"  passive joints: {', '.join(robot.passive_joints)}")
-    typer.echo("groups:")
+        echo(f"  passive joints: {', '.join(robot.passive_joints)}")
+    echo("groups:")
     for group in robot.groups.values():
         if group.is_chain:
             how = f"chain {group.base_link} -> {group.tip_link}"
@@ -50,18 +50,18 @@ def robots(
         else:
             how = "joints"
         joints = "joint" if group.dof == 1 else "joints"
-        typer.echo(f"  {group.name} ({group.dof} {joints}, {how}): {', '.join(group.joint_names)}")
-    typer.echo("end effectors:")
+        echo(f"  {group.name} ({group.dof} {joints}, {how}): {', '.join(group.joint_names)}")
+    echo("end effectors:")
     for eef in robot.end_effectors.values():
         parent = f", parent group {eef.parent_group}" if eef.parent_group else ""
-        typer.echo(f"  {eef.name}: group {eef.group}, parent link {eef.parent_link}{parent}")
-    typer.echo("named states:")
+        echo(f"  {eef.name}: group {eef.group}, parent link {eef.parent_link}{parent}")
+    echo("named states:")
     for state in robot.named_states.values():
         values = ", ".join(f"{j}={v:g}" for j, v in state.values.items())
-        typer.echo(f"  {state.name} ({state.group}): {values}")
+        echo(f"  {state.name} ({state.group}): {values}")
     if robot.tool_frames:
-        typer.echo("tool frames:")
+        echo("tool frames:")
         for frame in robot.tool_frames.values():
             xyz = ", ".join(f"{v:g}" for v in frame.placement.translation)
-            typer.echo(f"  {frame.name}: on {frame.parent}, xyz [{xyz}]")
-    typer.echo(f"links ({len(robot.links)}): {', '.join(robot.links)}")
+            echo(f"  {frame.name}: on {frame.parent}, xyz [{xyz}]")
+    echo(f"links ({len(robot.links)}): {', '.join(robot.links)}")

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated, Any
 
 import typer
+
+from taskc.cli.common import RootOption, echo
 
 
 def render(res: Any, node: Any, prefix: str = "", last: bool = True, top: bool = True) -> list[str]:
@@ -38,6 +39,7 @@ def align(lines: list[str]) -> list[str]:
 
 def show(
     file: Annotated[Path, typer.Argument(help="The task file.", show_default=False)],
+    root: RootOption = None,
 ) -> None:
     """Print the stage tree with resolved interfaces: ↕ generator, ↓ forward, ↑ backward, ⤓ connect.
 
@@ -49,13 +51,13 @@ def show(
     from taskc.compiler.validation import validate_task_file
     from taskc.spec import load_task
 
-    diagnostics = validate_task_file(file)
+    diagnostics = validate_task_file(file, root=root)
     for d in diagnostics:
-        print(str(d), file=sys.stderr)
+        echo(str(d), err=True)
     if any(d.severity == "error" for d in diagnostics):
         raise typer.Exit(1)
-    loaded = load_task(file)
+    loaded = load_task(file, root=root)
     res = resolve(expand(loaded.spec))
     for line in align(render(res, res.root)):
-        print(line)
-    print(f"\ninterfaces: {res.sequence(res.root)}")
+        echo(line)
+    echo(f"\ninterfaces: {res.sequence(res.root)}")

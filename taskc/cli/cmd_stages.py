@@ -2,10 +2,11 @@
 
 from __future__ import annotations
 
-import sys
 from typing import Annotated
 
 import typer
+
+from taskc.cli.common import echo
 
 
 def stages(
@@ -23,14 +24,14 @@ def stages(
         width = max(len(name) for name, _, _ in rows)
         role_width = max(len(role) for _, role, _ in rows)
         for name, role, summary in rows:
-            print(f"{name:<{width}}  {role:<{role_width}}  {summary}")
+            echo(f"{name:<{width}}  {role:<{role_width}}  {summary}")
         return
     if registry.find(stage_type) is None:
         from taskc.errors import unknown_name
 
-        print(
+        echo(
             f"error: {unknown_name('stage type', stage_type, registry.type_names())}",
-            file=sys.stderr,
+            err=True,
         )
         raise typer.Exit(1)
-    print(stage_text(stage_type), end="")
+    echo(stage_text(stage_type).removesuffix("\n"))

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
+
+from taskc.cli.common import RootOption, echo
 
 
 def validate(
@@ -18,6 +19,7 @@ def validate(
             "--json", help="Print a JSON list of {file, line, column, path, message, severity}."
         ),
     ] = False,
+    root: RootOption = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
@@ -28,20 +30,20 @@ def validate(
 
     diagnostics = []
     for file in files:
-        diagnostics.extend(validate_task_file(file))
+        diagnostics.extend(validate_task_file(file, root=root))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
-        print(json.dumps([d.to_dict() for d in diagnostics], indent=2))
+        echo(json.dumps([d.to_dict() for d in diagnostics], indent=2))
     else:
         for d in diagnostics:
-            print(str(d))
+            echo(str(d))
         bad = len({d.file for d in errors})
         if errors:
             noun = "error" if len(errors) == 1 else "errors"
-            print(f"{len(errors)} {noun} in {bad} of {len(files)} file(s)", file=sys.stderr)
+            echo(f"{len(errors)} {noun} in {bad} of {len(files)} file(s)", err=True)
         else:
             warnings = len(diagnostics)
             note = f" ({warnings} warning{'s' if warnings != 1 else ''})" if warnings else ""
-            print(f"{len(files)} file(s) valid{note}", file=sys.stderr)
+            echo(f"{len(files)} file(s) valid{note}", err=True)
     if errors:
         raise typer.Exit(1)

@@ -5,12 +5,12 @@ from __future__ import annotations
 import importlib.util
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from taskc.cli.common import echo
 from taskc.errors import ConfigError, TaskcError
 
 
@@ -52,10 +52,10 @@ def view(
         binary = rerun_binary()
     except ConfigError as error:
         for d in error.diagnostics:
-            print(f"{d.file}: error: {d.message}", file=sys.stderr)
+            echo(f"{d.file}: error: {d.message}", err=True)
         raise typer.Exit(1) from None
     except TaskcError as error:
-        print(f"error: {error}", file=sys.stderr)
+        echo(f"error: {error}", err=True)
         raise typer.Exit(1) from None
     code = spawn_viewer(binary, file)
     if code:

@@ -5,23 +5,48 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 from functools import wraps
-from typing import ParamSpec, TypeVar
+from pathlib import Path
+from typing import Annotated, ParamSpec, TypeVar
 
 import typer
 
 from taskc.errors import ConfigError, TaskcError
+from taskc.safetext import printable
+
+RootOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--root",
+        help="The directory includes must stay in (default: the task file's own directory).",
+        exists=True,
+        file_okay=False,
+        show_default=False,
+    ),
+]
+"""The ``--root DIR`` option of the commands that read task files."""
 
 P = ParamSpec("P")
 R = TypeVar("R")
+
+
+def echo(text: str = "", *, err: bool = False) -> None:
+    """Print ``text`` (to stderr with ``err``), every control character in it escaped.
+
+    Every line taskc prints goes through here: names, keys and values come from
+    untrusted files, and an escape sequence or carriage return in them must not
+    reach the terminal or a CI log. ``text`` may hold several lines.
+    """
+    safe = "\n".join(printable(line, one_line=False) for line in text.split("\n"))
+    print(safe, file=sys.stderr if err else sys.stdout)
 
 
 def report(error: TaskcError) -> None:
     """Print an error the way users read it: one line per diagnostic, on stderr."""
     if isinstance(error, ConfigError):
         for d in error.diagnostics:
-            print(str(d), file=sys.stderr)
+            echo(str(d), err=True)
     else:
-        print(f"error: {error}", file=sys.stderr)
+        echo(f"error: {error}", err=True)
 
 
 def guarded(func: Callable[P, R]) -> Callable[P, R]:

@@ -8,6 +8,8 @@ import time
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Protocol, TextIO
 
+from taskc.safetext import printable
+
 if TYPE_CHECKING:
     from taskc.core.report import StageStatistics
 
@@ -92,7 +94,7 @@ class TreeProgress(Progress):
             tree = [*tree[: room - 1], f"  … {hidden} more stage(s)"]
         lines = [status, *tree]
         self._erase()
-        self.stream.write("".join(f"{line[:width]}\n" for line in lines))
+        self.stream.write("".join(f"{printable(line)[:width]}\n" for line in lines))
         self.stream.flush()
         self._drawn = len(lines)
 
@@ -138,7 +140,7 @@ class PlainProgress(Progress):
         leaves = [s for s in stats if s.path and s.path not in parents]
         failures = sum(s.num_failures for s in leaves)
         busiest = max(leaves, key=lambda s: s.time_s, default=None)
-        where = f"; busiest: {busiest.path} ({busiest.time_s:.1f} s)" if busiest else ""
+        where = f"; busiest: {printable(busiest.path)} ({busiest.time_s:.1f} s)" if busiest else ""
         noun = "solution" if self._solutions == 1 else "solutions"
         self.stream.write(
             f"[{elapsed_s:7.1f} s] {self._solutions} {noun}, {failures} failures{where}\n"

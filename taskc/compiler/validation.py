@@ -17,14 +17,20 @@ def all_checks() -> list[Check]:
     return [*registered_checks(), check_robot_names, check_monitors, check_interfaces]
 
 
-def validate_task_file(path: str | os.PathLike[str], text: str | None = None) -> list[Diagnostic]:
+def validate_task_file(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    root: str | os.PathLike[str] | None = None,
+) -> list[Diagnostic]:
     """Every problem of a task file, as ``taskc validate`` reports them, in file order.
 
     Args:
         path: The task file.
         text: Its content, when it is not read from disk.
+        root: The directory includes must stay in (default: the task file's directory).
 
     Returns:
         The diagnostics; no error means the file is valid and compiles.
     """
-    return validate_file(path, text, checks=all_checks())
+    return validate_file(path, text, checks=all_checks(), root=root)

@@ -5,6 +5,8 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
+from taskc.safetext import shorten
+
 YamlPath = tuple[str | int, ...]
 """The path of a node from the document root: mapping keys and sequence indices."""
 
@@ -16,16 +18,16 @@ def format_path(path: YamlPath) -> str:
         path: Keys (str) and sequence indices (int) from the root.
 
     Returns:
-        The dotted form; ``""`` for the root.
+        The dotted form; ``""`` for the root. Keys longer than 60 characters are cut.
     """
     out = ""
     for part in path:
         if isinstance(part, int):
             out += f"[{part}]"
         elif out:
-            out += f".{part}"
+            out += f".{shorten(part)}"
         else:
-            out = part
+            out = shorten(part)
     return out
 
 

@@ -175,9 +175,9 @@ def check_schema(
 
 
 def _load(
-    path: str | os.PathLike[str], text: str | None
+    path: str | os.PathLike[str], text: str | None, root: str | os.PathLike[str] | None
 ) -> tuple[LoadedTask | None, list[Diagnostic]]:
-    document = load_yaml(path, text)
+    document = load_yaml(path, text, root=root)
     diagnostics = list(document.diagnostics)
     if not document.ok:
         return None, sort_diagnostics(diagnostics)
@@ -192,12 +192,18 @@ def _load(
     return LoadedTask(spec, document.marks, document.file), sort_diagnostics(diagnostics)
 
 
-def load_task(path: str | os.PathLike[str], text: str | None = None) -> LoadedTask:
+def load_task(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    root: str | os.PathLike[str] | None = None,
+) -> LoadedTask:
     """Load a task file and validate it against the schema (no semantic checks).
 
     Args:
         path: The task file.
         text: Its content, when it is not read from disk.
+        root: The directory includes must stay in (default: the task file's directory).
 
     Returns:
         The loaded task.
@@ -205,7 +211,7 @@ def load_task(path: str | os.PathLike[str], text: str | None = None) -> LoadedTa
     Raises:
         ConfigError: With every diagnostic found, if the file is not schema-valid.
     """
-    task, diagnostics = _load(path, text)
+    task, diagnostics = _load(path, text, root)
     if task is None:
         raise ConfigError(diagnostics)
     return task
@@ -216,6 +222,7 @@ def validate_file(
     text: str | None = None,
     *,
     checks: Sequence[Check] | None = None,
+    root: str | os.PathLike[str] | None = None,
 ) -> list[Diagnostic]:
     """Every problem of a task file: YAML, schema, then the semantic checks.
 
@@ -226,11 +233,12 @@ def validate_file(
         path: The task file.
         text: Its content, when it is not read from disk.
         checks: The semantic checks to run (default: the registered ones).
+        root: The directory includes must stay in (default: the task file's directory).
 
     Returns:
         The diagnostics in file order; no error means the file is valid.
     """
-    task, diagnostics = _load(path, text)
+    task, diagnostics = _load(path, text, root)
     if task is None:
         return diagnostics
     for check in registered_checks() if checks is None else checks:
