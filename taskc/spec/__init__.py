@@ -1,6 +1,6 @@
 """The task language: YAML loading with source marks, the schema, and validation."""
 
-from taskc.spec import references  # noqa: F401 (registers the reference checks)
+from taskc.spec import names, references  # noqa: F401 (register the name and reference checks)
 from taskc.spec.loader import LoadedDocument, load_yaml
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
 from taskc.spec.task import TaskSpec
