@@ -20,8 +20,37 @@ from taskc.spec.properties import PropertiesSpec
 from taskc.spec.source import SourceMap, YamlPath, format_path
 
 
+class Unquoted:
+    """A bad input that a message names by its kind only: it came from an included file.
+
+    Included files may hold secrets (``include: env.yaml``), so their values are
+    never echoed: ``expected a number, got a string (from an included file)``.
+    """
+
+    def __init__(self, value: Any) -> None:
+        self.kind = describe(value) if isinstance(value, dict | list | tuple) else _kind(value)
+
+    def __str__(self) -> str:
+        return f"{self.kind} (from an included file)"
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true or false"
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, int | float):
+        return "a number"
+    return "a string" if isinstance(value, str) else type(value).__name__
+
+
 def describe(value: Any) -> str:
-    """How a bad input is shown in a message: ``'abc'``, ``12``, ``true``, ``a mapping``."""
+    """How a bad input is shown in a message: ``'abc'``, ``12``, ``true``, ``a mapping``.
+
+    A string is cut to 40 characters; an :class:`Unquoted` input shows only its kind.
+    """
+    if isinstance(value, Unquoted):
+        return str(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if value is None:
@@ -317,6 +346,8 @@ def from_validation_error(
     out: list[Diagnostic] = []
     for e, model, offset in details:
         path = yaml_path_of(e["loc"])
+        if marks.locate(path).file != marks.file:
+            e = {**e, "input": Unquoted(e["input"])}
         # A list whose items failed also reports "too short": drop that echo.
         if e["type"] == "too_short" and any(
             len(p) > len(path) and p[: len(path)] == path for p in failed

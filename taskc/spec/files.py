@@ -129,7 +129,7 @@ def confine(target: str, base_dir: str, root: str) -> str:
     where = quote(root, 200)
     if os.path.isabs(target) or target.startswith("~"):
         raise FileRefused(
-            "absolute paths are not allowed; write a path relative to the including file, "
+            "is an absolute path; an include is relative to the including file and stays "
             f"inside the root {where} (choose another root with --root)"
         )
     resolved = os.path.normpath(os.path.join(base_dir, target))
