@@ -43,7 +43,10 @@ def _siblings(task: LoadedTask) -> Iterator[list[tuple[YamlPath, StageNode]]]:
 
 
 def _where(mark: Mark, here: Mark) -> str:
-    return f"line {mark.line}" if mark.file == here.file else f"{mark.file}:{mark.line}"
+    """Where the first stage of a name is, as seen from the second one."""
+    if mark.file != here.file:
+        return f"{mark.file}:{mark.line}"
+    return f"line {mark.line}" + (f", column {mark.column}" if mark.line == here.line else "")
 
 
 def _diagnostic(path: YamlPath, at: Mark, message: str) -> Diagnostic:
