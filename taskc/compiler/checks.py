@@ -360,7 +360,7 @@ def _node_index(task: LoadedTask) -> dict[YamlPath, Node]:
 def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     """Every robot and scene name of a task; an unknown robot is reported at ``robot:``."""
     try:
-        robot = robot_names(task.spec.robot, task.directory or ".")
+        robot = robot_names(task.spec.robot, task.directory or ".", task.root or None)
     except RobotConfigError as error:
         out = []
         for d in error.diagnostics:

@@ -19,7 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
-from taskc.spec.files import read_bytes
+from taskc.safetext import quote
+from taskc.spec.files import FileRefused, confine, read_bytes
 
 FORMAT = "taskc.robot-names/1"
 
@@ -73,11 +74,19 @@ def cache_dir() -> Path:
     return Path(base) / "taskc"
 
 
-def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Path:
+def config_path(
+    name_or_path: str, base_dir: str | os.PathLike[str] = ".", root: str | None = None
+) -> Path:
     """The config file a task's ``robot:`` means: a bundled name, or a path from the task file.
 
+    Args:
+        name_or_path: A bundled robot's name or a config path (relative to ``base_dir``).
+        base_dir: The task file's directory.
+        root: When given, a path must stay inside this directory, as includes do.
+
     Raises:
-        RobotConfigError: No such bundled robot or file (with the closest bundled name).
+        RobotConfigError: No such bundled robot or file (with the closest bundled name), or
+            a path leaving the root.
     """
     from taskc.robot import resources
 
@@ -91,6 +100,12 @@ def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Pa
         raise RobotConfigError(
             [Diagnostic("", 0, 0, "", f"{message}; give a bundled robot or a path to a config")]
         )
+    if root is not None:
+        try:
+            confine(name_or_path, os.fspath(base_dir), root)
+        except FileRefused as refused:
+            message = f"robot config {quote(name_or_path)}: it {refused}"
+            raise RobotConfigError([Diagnostic("", 0, 0, "", message)]) from None
     path = Path(base_dir) / Path(name_or_path).expanduser()
     if not path.is_file():
         raise RobotConfigError([Diagnostic("", 0, 0, "", f"robot config file not found: '{path}'")])
@@ -170,17 +185,20 @@ def _from_model(config: Path) -> tuple[RobotNames, list[Path]]:
 _MEMO: dict[Path, RobotNames] = {}
 
 
-def robot_names(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> RobotNames:
+def robot_names(
+    name_or_path: str, base_dir: str | os.PathLike[str] = ".", root: str | None = None
+) -> RobotNames:
     """The names of a robot, from the disk cache when its files are unchanged.
 
     Args:
         name_or_path: A bundled robot's name or a config path (relative to ``base_dir``).
         base_dir: The task file's directory.
+        root: When given, a config path must stay inside this directory.
 
     Raises:
         RobotConfigError: The robot does not exist or its config is invalid.
     """
-    config = config_path(name_or_path, base_dir)
+    config = config_path(name_or_path, base_dir, root)
     found = _MEMO.get(config)
     if found is not None:
         return found

@@ -32,11 +32,13 @@ class LoadedTask:
         spec: The validated task; every stage spec knows its ``yaml_path``.
         marks: Where every node of the file (and its includes) is written.
         file: The path as the user gave it.
+        root: The directory includes (and a robot config given as a path) must stay in.
     """
 
     spec: TaskSpec
     marks: SourceMap
     file: str
+    root: str = ""
 
     @property
     def directory(self) -> str:
@@ -189,7 +191,8 @@ def _load(
     diagnostics += found
     if spec is None or any(d.severity == "error" for d in diagnostics):
         return None, sort_diagnostics(diagnostics)
-    return LoadedTask(spec, document.marks, document.file), sort_diagnostics(diagnostics)
+    top = os.fspath(root) if root is not None else (os.path.dirname(document.file) or ".")
+    return LoadedTask(spec, document.marks, document.file, top), sort_diagnostics(diagnostics)
 
 
 def load_task(

@@ -230,3 +230,16 @@ def test_escape_sequences_in_names_never_reach_the_terminal(tmp_path: Path, comm
         f"{task}:5:11: error: stages[1]: stage name 'x\\x1b[2J\\ny' contains a control or "
         "invisible character; use printable characters"
     ) in (done.stdout + done.stderr).splitlines()
+
+
+def test_robot_config_path_stays_inside_the_root(tmp_path: Path) -> None:
+    (tmp_path / "robot.yaml").write_text("name: x\nurdf: /etc/passwd\n")
+    (tmp_path / "pr").mkdir()
+    task = tmp_path / "pr" / "task.yaml"
+    task.write_text(f"task: t\nrobot: ../robot.yaml\n{STAGES}")
+    assert invalid(taskc("validate", task)) == [
+        f"{task}:2:8: error: robot: robot config '../robot.yaml': it leaves the root "
+        f"'{tmp_path / 'pr'}' (choose another root with --root)"
+    ]
+    widened = invalid(taskc("validate", "--root", tmp_path, task))
+    assert any(line.startswith(f"{tmp_path / 'robot.yaml'}:") for line in widened), widened
