@@ -8,7 +8,15 @@ Scalars follow the YAML 1.2 core schema, not PyYAML's YAML 1.1 defaults, so
 ``1e-3`` is a number, ``no`` and ``on`` are strings, ``010`` is ten and
 ``1:30`` is a string. Mapping keys are always strings (the text as written).
 
-Includes, resolved relative to the directory of the file that names them:
+Every YAML file taskc reads (task files, includes, scene files, robot configs)
+is loaded here, with the same limits: regular files of at most 16 MB
+(:mod:`taskc.spec.files`), :data:`MAX_DEPTH` levels, :data:`MAX_NODES` nodes with
+aliases expanded, :data:`MAX_INCLUDE_DEPTH` nested includes. Depth and size are
+enforced while parsing, so an alias bomb or a 10,000-deep file ends in one
+located error, fast.
+
+Includes (task files only), resolved relative to the directory of the file that
+names them and confined to the root (:func:`~taskc.spec.files.confine`):
 
 * A mapping whose only key is ``include``, anywhere in the document, is replaced
   by the content of the named file: ``templates: {pick: {include: templates/pick.yaml}}``.
@@ -22,24 +30,16 @@ duplicate keys, unsupported tags and YAML syntax errors are diagnostics.
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass, field
 from typing import Any
 
 import yaml
-from yaml.composer import Composer
-from yaml.resolver import BaseResolver
 
 from taskc.errors import Diagnostic
 from taskc.safetext import quote
 from taskc.spec.files import MAX_FILE_BYTES, FileMissing, FileRefused, confine, read_bytes
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
-
-MAX_DEPTH = 64
-"""Deepest nesting of mappings and sequences accepted."""
-
-MAX_NODES = 50_000
-"""Most nodes a document may hold, and expand to through its aliases (tasks hold < 1,000)."""
+from taskc.spec.yaml_parser import MAX_DEPTH, MAX_NODES, TAG, LimitExceeded, parser_for
 
 MAX_INCLUDE_DEPTH = 16
 """Deepest chain of nested includes."""
@@ -52,114 +52,6 @@ __all__ = [
     "LoadedDocument",
     "load_yaml",
 ]
-
-_TAG = "tag:yaml.org,2002:"
-
-CParser: Any = None
-"""libyaml's parser, when PyYAML was built with it."""
-if yaml.__with_libyaml__:
-    from yaml import cyaml
-
-    CParser = getattr(cyaml, "CParser", None)
-
-
-class _Resolver(BaseResolver):
-    """YAML 1.2 core-schema implicit types (not PyYAML's YAML 1.1 defaults)."""
-
-    yaml_implicit_resolvers: dict[Any, Any] = {}  # noqa: RUF012 (PyYAML's class-level API)
-
-
-_Resolver.add_implicit_resolver(
-    _TAG + "null", re.compile(r"^(?:~|null|Null|NULL|)$"), ["~", "n", "N", ""]
-)
-_Resolver.add_implicit_resolver(
-    _TAG + "bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
-)
-_Resolver.add_implicit_resolver(
-    _TAG + "int",
-    re.compile(r"^(?:[-+]?[0-9][0-9_]*|0o[0-7_]+|0x[0-9a-fA-F_]+)$"),
-    list("-+0123456789"),
-)
-_Resolver.add_implicit_resolver(
-    _TAG + "float",
-    re.compile(
-        r"^(?:[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)(?:[eE][-+]?[0-9]+)?"
-        r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
-    ),
-    list("-+.0123456789"),
-)
-_Resolver.add_implicit_resolver(_TAG + "merge", re.compile(r"^(?:<<)$"), ["<"])
-
-
-class _LimitExceeded(Exception):
-    """The document is nested too deeply or holds too many nodes."""
-
-    def __init__(self, mark: Any, message: str) -> None:
-        super().__init__(message)
-        self.line = mark.line + 1 if mark is not None else 1
-        self.column = mark.column + 1 if mark is not None else 1
-        self.message = message
-
-
-class _LimitedComposer(Composer):
-    """PyYAML's composer, stopping at :data:`MAX_DEPTH` levels and :data:`MAX_NODES` nodes.
-
-    The limits are enforced while the node graph is built, so neither a deeply
-    nested document (no ``RecursionError``) nor a huge one (no memory blow-up)
-    gets far.
-    """
-
-    _depth = 0
-    _count = 0
-
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        self._count += 1
-        self._depth += 1
-        try:
-            if self._depth > MAX_DEPTH + 1:
-                mark = self.peek_event().start_mark  # type: ignore[attr-defined]
-                raise _LimitExceeded(mark, f"nested deeper than {MAX_DEPTH} levels")
-            if self._count > MAX_NODES:
-                mark = self.peek_event().start_mark  # type: ignore[attr-defined]
-                raise _LimitExceeded(mark, f"document too large (more than {MAX_NODES} nodes)")
-            return super().compose_node(parent, index)
-        finally:
-            self._depth -= 1
-
-
-class _PyLoader(
-    _LimitedComposer, yaml.reader.Reader, yaml.scanner.Scanner, yaml.parser.Parser, _Resolver
-):
-    """PyYAML's pure-Python parser (the clearest messages), limited composer, core schema."""
-
-    def __init__(self, text: str) -> None:
-        yaml.reader.Reader.__init__(self, text)
-        yaml.scanner.Scanner.__init__(self)
-        yaml.parser.Parser.__init__(self)
-        _LimitedComposer.__init__(self)
-        _Resolver.__init__(self)
-
-
-_FAST_PARSE_CHARS = 256 * 1024
-"""Texts longer than this are parsed by libyaml (several times faster, terser messages)."""
-
-
-def _loader(text: str) -> Any:
-    """The parser for ``text``: PyYAML's for ordinary files, libyaml's for large ones."""
-    if CParser is not None and len(text) > _FAST_PARSE_CHARS:
-        return _CLoader(text)
-    return _PyLoader(text)
-
-
-if CParser is not None:
-
-    class _CLoader(_LimitedComposer, CParser, _Resolver):
-        """libyaml's parser, the limited composer, the core-schema resolver."""
-
-        def __init__(self, text: str) -> None:
-            CParser.__init__(self, text)
-            _LimitedComposer.__init__(self)
-            _Resolver.__init__(self)
 
 
 @dataclass
@@ -229,7 +121,7 @@ def load_yaml(
 
 def _tag_name(tag: str) -> str:
     """A tag as users write it: ``!!python/object`` rather than the full URI."""
-    return "!!" + tag[len(_TAG) :] if tag.startswith(_TAG) else tag
+    return "!!" + tag[len(TAG) :] if tag.startswith(TAG) else tag
 
 
 def _mark(file: str, node: yaml.Node) -> Mark:
@@ -308,12 +200,12 @@ class _Builder:
     ) -> Any:
         """Parse one file's text and build its data at ``path``."""
         try:
-            loader = _loader(text)
+            loader = parser_for(text)
             try:
                 node = loader.get_single_node()
             finally:
                 loader.dispose()
-        except _LimitExceeded as exc:
+        except LimitExceeded as exc:
             self.diagnostics.append(Diagnostic(file, exc.line, exc.column, "", exc.message))
             return None
         except yaml.YAMLError as exc:
@@ -387,7 +279,7 @@ class _Builder:
             return self.scalar(node, mark, path)
         inner = active | {id(node)}
         if isinstance(node, yaml.SequenceNode):
-            if node.tag != _TAG + "seq":
+            if node.tag != TAG + "seq":
                 self.error(mark, path, f"unsupported YAML tag '{_tag_name(node.tag)}'")
                 return None
             return [
@@ -395,7 +287,7 @@ class _Builder:
                 for i, item in enumerate(node.value)
             ]
         if isinstance(node, yaml.MappingNode):
-            if node.tag != _TAG + "map":
+            if node.tag != TAG + "map":
                 self.error(mark, path, f"unsupported YAML tag '{_tag_name(node.tag)}'")
                 return None
             return self.mapping(node, file, path, stack, inner)
@@ -406,17 +298,17 @@ class _Builder:
         """Construct a scalar from its resolved tag (YAML 1.2 core schema)."""
         tag, value = node.tag, node.value
         try:
-            if tag == _TAG + "str":
+            if tag == TAG + "str":
                 return value
-            if tag == _TAG + "null":
+            if tag == TAG + "null":
                 return None
-            if tag == _TAG + "bool":
+            if tag == TAG + "bool":
                 if value.lower() in ("true", "false"):
                     return value.lower() == "true"
                 raise ValueError(f"not a boolean: {value!r}")
-            if tag == _TAG + "int":
+            if tag == TAG + "int":
                 return _parse_int(value)
-            if tag == _TAG + "float":
+            if tag == TAG + "float":
                 return _parse_float(value)
         except ValueError as exc:
             self.error(mark, path, f"invalid YAML scalar: {exc}")
@@ -447,7 +339,7 @@ class _Builder:
         if len(pairs) == 1 and self.root is not None:
             key, value = pairs[0]
             if isinstance(key, yaml.ScalarNode) and key.value == "include":
-                if isinstance(value, yaml.ScalarNode) and value.tag == _TAG + "str" and value.value:
+                if isinstance(value, yaml.ScalarNode) and value.tag == TAG + "str" and value.value:
                     return self.include(value.value, file, value, path, stack)
                 self.error(
                     _mark(file, value), (*path, "include"), "include needs a file path (a string)"
@@ -455,7 +347,7 @@ class _Builder:
                 return None
         explicit: dict[str, yaml.Node] = {}
         for key, _ in pairs:
-            if key.tag == _TAG + "merge":
+            if key.tag == TAG + "merge":
                 continue
             text = self.key_text(key, file, path)
             if text is None:
@@ -471,7 +363,7 @@ class _Builder:
                 explicit[text] = key
         out: dict[str, Any] = {}
         for key, value in pairs:
-            if key.tag == _TAG + "merge":
+            if key.tag == TAG + "merge":
                 self.merge(value, file, path, stack, active, out, explicit)
                 continue
             text = self.key_text(key, file, path) if isinstance(key, yaml.ScalarNode) else None
@@ -483,7 +375,7 @@ class _Builder:
                 self.root is not None
                 and text == "scene"
                 and isinstance(value, yaml.ScalarNode)
-                and value.tag == _TAG + "str"
+                and value.tag == TAG + "str"
                 and value.value.endswith((".yaml", ".yml"))
             ):
                 self.marks.values[child] = _mark(file, value)
@@ -509,7 +401,7 @@ class _Builder:
                 self.error(_mark(file, value), path, "'<<' merges need a mapping or a list of them")
                 return
             for key, item in source.value:
-                if not isinstance(key, yaml.ScalarNode) or key.tag == _TAG + "merge":
+                if not isinstance(key, yaml.ScalarNode) or key.tag == TAG + "merge":
                     continue
                 text = str(key.value)
                 if text in explicit or text in out:
