@@ -6,12 +6,12 @@ import importlib.util
 import os
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from taskc.cli.common import echo
 from taskc.errors import ConfigError, TaskcError
 
 NO_DISPLAY = (
@@ -105,10 +105,10 @@ def view(
             code = spawn_viewer(binary, file)
     except ConfigError as error:
         for d in error.diagnostics:
-            print(f"{d.file}: error: {d.message}", file=sys.stderr)
+            echo(f"{d.file}: error: {d.message}", err=True)
         raise typer.Exit(1) from None
     except TaskcError as error:
-        print(f"error: {error}", file=sys.stderr)
+        echo(f"error: {error}", err=True)
         raise typer.Exit(1) from None
     if code:
         raise typer.Exit(code)

@@ -8,7 +8,15 @@ Scalars follow the YAML 1.2 core schema, not PyYAML's YAML 1.1 defaults, so
 ``1e-3`` is a number, ``no`` and ``on`` are strings, ``010`` is ten and
 ``1:30`` is a string. Mapping keys are always strings (the text as written).
 
-Includes, resolved relative to the directory of the file that names them:
+Every YAML file taskc reads (task files, includes, scene files, robot configs)
+is loaded here, with the same limits: regular files of at most 16 MB
+(:mod:`taskc.spec.files`), :data:`MAX_DEPTH` levels, :data:`MAX_NODES` nodes with
+aliases expanded, :data:`MAX_INCLUDE_DEPTH` nested includes. Depth and size are
+enforced while parsing, so an alias bomb or a 10,000-deep file ends in one
+located error, fast.
+
+Includes (task files only), resolved relative to the directory of the file that
+names them and confined to the root (:func:`~taskc.spec.files.confine`):
 
 * A mapping whose only key is ``include``, anywhere in the document, is replaced
   by the content of the named file: ``templates: {pick: {include: templates/pick.yaml}}``.
@@ -22,54 +30,28 @@ duplicate keys, unsupported tags and YAML syntax errors are diagnostics.
 from __future__ import annotations
 
 import os
-import re
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 import yaml
 
 from taskc.errors import Diagnostic
+from taskc.safetext import quote
+from taskc.spec.files import MAX_FILE_BYTES, FileMissing, FileRefused, confine, read_bytes
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
-
-MAX_DEPTH = 64
-"""Deepest nesting of mappings and sequences accepted."""
-
-MAX_NODES = 200_000
-"""Most nodes a document may expand to (anchors and aliases included)."""
+from taskc.spec.yaml_parser import MAX_DEPTH, MAX_NODES, TAG, LimitExceeded, parser_for
 
 MAX_INCLUDE_DEPTH = 16
 """Deepest chain of nested includes."""
 
-_TAG = "tag:yaml.org,2002:"
-
-
-class _Loader(yaml.SafeLoader):
-    """PyYAML's parser and composer with YAML 1.2 core-schema implicit types."""
-
-    yaml_implicit_resolvers: dict[Any, Any] = {}  # noqa: RUF012 (PyYAML's class-level API)
-
-
-_Loader.add_implicit_resolver(
-    _TAG + "null", re.compile(r"^(?:~|null|Null|NULL|)$"), ["~", "n", "N", ""]
-)
-_Loader.add_implicit_resolver(
-    _TAG + "bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
-)
-_Loader.add_implicit_resolver(
-    _TAG + "int",
-    re.compile(r"^(?:[-+]?[0-9][0-9_]*|0o[0-7_]+|0x[0-9a-fA-F_]+)$"),
-    list("-+0123456789"),
-)
-_Loader.add_implicit_resolver(
-    _TAG + "float",
-    re.compile(
-        r"^(?:[-+]?(?:\.[0-9]+|[0-9][0-9_]*(?:\.[0-9_]*)?)(?:[eE][-+]?[0-9]+)?"
-        r"|[-+]?\.(?:inf|Inf|INF)|\.(?:nan|NaN|NAN))$"
-    ),
-    list("-+.0123456789"),
-)
-_Loader.add_implicit_resolver(_TAG + "merge", re.compile(r"^(?:<<)$"), ["<"])
+__all__ = [
+    "MAX_DEPTH",
+    "MAX_FILE_BYTES",
+    "MAX_INCLUDE_DEPTH",
+    "MAX_NODES",
+    "LoadedDocument",
+    "load_yaml",
+]
 
 
 @dataclass
@@ -96,18 +78,34 @@ class LoadedDocument:
         return not any(d.severity == "error" for d in self.diagnostics)
 
 
-def load_yaml(path: str | os.PathLike[str], text: str | None = None) -> LoadedDocument:
+def load_yaml(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    root: str | os.PathLike[str] | None = None,
+    includes: bool = True,
+) -> LoadedDocument:
     """Load a YAML file into plain data and a source map; never raises on bad input.
+
+    Every YAML file taskc reads (task files, their includes, scene files, robot
+    configs) goes through here, so all of them share the YAML 1.2 core schema,
+    the duplicate-key check and the limits: :data:`MAX_FILE_BYTES`,
+    :data:`MAX_DEPTH`, :data:`MAX_NODES` (aliases expanded) and
+    :data:`MAX_INCLUDE_DEPTH`.
 
     Args:
         path: The file to read (also the name used in diagnostics).
         text: The file's content, to load text that is not on disk (tests, editors).
+        root: The directory includes must stay in (default: the directory of ``path``).
+        includes: Resolve ``{include: FILE}`` and ``scene: FILE.yaml`` (task files);
+            with False they are plain data (robot configs and other files).
 
     Returns:
         The document, its marks and every diagnostic found.
     """
     file = os.fspath(path)
-    builder = _Builder(file)
+    top = os.fspath(root) if root is not None else (os.path.dirname(file) or ".")
+    builder = _Builder(file, top if includes else None)
     if text is None:
         text = builder.read(file, None, ())
     if text is not None:
@@ -123,7 +121,7 @@ def load_yaml(path: str | os.PathLike[str], text: str | None = None) -> LoadedDo
 
 def _tag_name(tag: str) -> str:
     """A tag as users write it: ``!!python/object`` rather than the full URI."""
-    return "!!" + tag[len(_TAG) :] if tag.startswith(_TAG) else tag
+    return "!!" + tag[len(TAG) :] if tag.startswith(TAG) else tag
 
 
 def _mark(file: str, node: yaml.Node) -> Mark:
@@ -154,13 +152,19 @@ def _describe_yaml_error(error: yaml.YAMLError, text: str) -> tuple[int, int, st
 
 
 class _Builder:
-    """Walks composed YAML nodes into plain data, recording marks and problems."""
+    """Walks composed YAML nodes into plain data, recording marks and problems.
 
-    def __init__(self, file: str) -> None:
+    Args:
+        file: The top-level file.
+        root: The directory includes must stay in; None when includes are not resolved.
+    """
+
+    def __init__(self, file: str, root: str | None) -> None:
         self.data: Any = None
         self.marks = SourceMap(file)
         self.diagnostics: list[Diagnostic] = []
         self.includes: list[str] = []
+        self.root = root
         self._nodes = 0
         self._too_big = False
 
@@ -173,24 +177,22 @@ class _Builder:
 
     # -- files -------------------------------------------------------------------------
 
-    def read(self, file: str, at: Mark | None, path: YamlPath) -> str | None:
-        """Read a file's text, or record why it cannot be read."""
+    def read(self, file: str, at: Mark | None, path: YamlPath, shown: str = "") -> str | None:
+        """Read a file's text, or record why it cannot be read (never its content)."""
         where = at or Mark(file, 0, 0)
+        what = f"cannot include {quote(shown)}: it" if shown else f"{quote(file, 200)}"
         try:
-            raw = Path(file).read_bytes()
-        except FileNotFoundError:
-            self.error(where, path, f"no such file: '{file}'")
+            raw = read_bytes(file)
+        except FileMissing:
+            self.error(where, path, f"no such file: {quote(shown or file, 200)}")
             return None
-        except IsADirectoryError:
-            self.error(where, path, f"'{file}' is a directory, not a YAML file")
-            return None
-        except OSError as exc:
-            self.error(where, path, f"cannot read '{file}': {exc.strerror or exc}")
+        except FileRefused as refused:
+            self.error(where, path, f"{what} {refused}")
             return None
         try:
             return raw.decode("utf-8-sig")
         except UnicodeDecodeError as exc:
-            self.error(where, path, f"'{file}' is not UTF-8 text (byte {exc.start})")
+            self.error(where, path, f"{what} is not UTF-8 text (byte {exc.start})")
             return None
 
     def load_text(
@@ -198,16 +200,19 @@ class _Builder:
     ) -> Any:
         """Parse one file's text and build its data at ``path``."""
         try:
-            loader = _Loader(text)
+            loader = parser_for(text)
             try:
                 node = loader.get_single_node()
             finally:
                 loader.dispose()
+        except LimitExceeded as exc:
+            self.diagnostics.append(Diagnostic(file, exc.line, exc.column, "", exc.message))
+            return None
         except yaml.YAMLError as exc:
             line, col, message = _describe_yaml_error(exc, text)
             self.diagnostics.append(Diagnostic(file, line, col, "", message))
             return None
-        except RecursionError:
+        except RecursionError:  # pragma: no cover - the composer stops at MAX_DEPTH first
             self.diagnostics.append(Diagnostic(file, 1, 1, "", "invalid YAML: nested too deeply"))
             return None
         if node is None:
@@ -219,20 +224,27 @@ class _Builder:
         self, target: str, file: str, node: yaml.Node, path: YamlPath, stack: tuple[str, ...]
     ) -> Any:
         """Load an included file in place of ``node`` (whose value names it)."""
+        assert self.root is not None  # includes are resolved only with a root
         at = _mark(file, node)
-        resolved = os.path.normpath(os.path.join(os.path.dirname(file), target))
+        try:
+            resolved = confine(target, os.path.dirname(file), self.root)
+        except FileRefused as refused:
+            self.error(at, path, f"cannot include {quote(target)}: it {refused}")
+            return None
         key = os.path.realpath(resolved)
         if key in stack:
-            self.error(at, path, f"include cycle: '{target}' is already being included")
+            self.error(at, path, f"include cycle: {quote(target)} is already being included")
             return None
         if len(stack) >= MAX_INCLUDE_DEPTH:
             self.error(at, path, f"includes nested deeper than {MAX_INCLUDE_DEPTH} files")
             return None
-        if not os.path.exists(resolved):
-            where = "" if resolved == os.path.normpath(target) else f" (looked for '{resolved}')"
-            self.error(at, path, f"cannot include '{target}': no such file{where}")
+        if not os.path.lexists(resolved):
+            where = ""
+            if resolved != os.path.normpath(target):
+                where = f" (looked for {quote(resolved, 200)})"
+            self.error(at, path, f"cannot include {quote(target)}: no such file{where}")
             return None
-        text = self.read(resolved, at, path)
+        text = self.read(resolved, at, path, shown=target)
         if text is None:
             return None
         self.includes.append(resolved)
@@ -267,7 +279,7 @@ class _Builder:
             return self.scalar(node, mark, path)
         inner = active | {id(node)}
         if isinstance(node, yaml.SequenceNode):
-            if node.tag != _TAG + "seq":
+            if node.tag != TAG + "seq":
                 self.error(mark, path, f"unsupported YAML tag '{_tag_name(node.tag)}'")
                 return None
             return [
@@ -275,7 +287,7 @@ class _Builder:
                 for i, item in enumerate(node.value)
             ]
         if isinstance(node, yaml.MappingNode):
-            if node.tag != _TAG + "map":
+            if node.tag != TAG + "map":
                 self.error(mark, path, f"unsupported YAML tag '{_tag_name(node.tag)}'")
                 return None
             return self.mapping(node, file, path, stack, inner)
@@ -286,17 +298,17 @@ class _Builder:
         """Construct a scalar from its resolved tag (YAML 1.2 core schema)."""
         tag, value = node.tag, node.value
         try:
-            if tag == _TAG + "str":
+            if tag == TAG + "str":
                 return value
-            if tag == _TAG + "null":
+            if tag == TAG + "null":
                 return None
-            if tag == _TAG + "bool":
+            if tag == TAG + "bool":
                 if value.lower() in ("true", "false"):
                     return value.lower() == "true"
                 raise ValueError(f"not a boolean: {value!r}")
-            if tag == _TAG + "int":
+            if tag == TAG + "int":
                 return _parse_int(value)
-            if tag == _TAG + "float":
+            if tag == TAG + "float":
                 return _parse_float(value)
         except ValueError as exc:
             self.error(mark, path, f"invalid YAML scalar: {exc}")
@@ -324,10 +336,10 @@ class _Builder:
         """Build a mapping: includes, merge keys (``<<``), duplicate-key checks."""
         pairs = node.value
         # {include: path} is replaced by the file's content.
-        if len(pairs) == 1:
+        if len(pairs) == 1 and self.root is not None:
             key, value = pairs[0]
             if isinstance(key, yaml.ScalarNode) and key.value == "include":
-                if isinstance(value, yaml.ScalarNode) and value.tag == _TAG + "str" and value.value:
+                if isinstance(value, yaml.ScalarNode) and value.tag == TAG + "str" and value.value:
                     return self.include(value.value, file, value, path, stack)
                 self.error(
                     _mark(file, value), (*path, "include"), "include needs a file path (a string)"
@@ -335,7 +347,7 @@ class _Builder:
                 return None
         explicit: dict[str, yaml.Node] = {}
         for key, _ in pairs:
-            if key.tag == _TAG + "merge":
+            if key.tag == TAG + "merge":
                 continue
             text = self.key_text(key, file, path)
             if text is None:
@@ -351,7 +363,7 @@ class _Builder:
                 explicit[text] = key
         out: dict[str, Any] = {}
         for key, value in pairs:
-            if key.tag == _TAG + "merge":
+            if key.tag == TAG + "merge":
                 self.merge(value, file, path, stack, active, out, explicit)
                 continue
             text = self.key_text(key, file, path) if isinstance(key, yaml.ScalarNode) else None
@@ -360,9 +372,10 @@ class _Builder:
             child = (*path, text)
             self.marks.keys[child] = _mark(file, key)
             if (
-                text == "scene"
+                self.root is not None
+                and text == "scene"
                 and isinstance(value, yaml.ScalarNode)
-                and value.tag == _TAG + "str"
+                and value.tag == TAG + "str"
                 and value.value.endswith((".yaml", ".yml"))
             ):
                 self.marks.values[child] = _mark(file, value)
@@ -388,7 +401,7 @@ class _Builder:
                 self.error(_mark(file, value), path, "'<<' merges need a mapping or a list of them")
                 return
             for key, item in source.value:
-                if not isinstance(key, yaml.ScalarNode) or key.tag == _TAG + "merge":
+                if not isinstance(key, yaml.ScalarNode) or key.tag == TAG + "merge":
                     continue
                 text = str(key.value)
                 if text in explicit or text in out:
