@@ -6,6 +6,7 @@ import importlib.util
 import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -97,7 +98,7 @@ def view(
         check_recording(file)
         warning = version_warning(file)
         if warning:
-            print(f"warning: {warning}", file=sys.stderr)
+            echo(f"warning: {warning}", err=True)
         binary = rerun_binary()
         if web:
             code = serve_recording(binary, file, port=port, bind=bind, on_ready=ready)
