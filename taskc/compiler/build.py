@@ -2,9 +2,10 @@
 
 It walks the expanded tree (:mod:`taskc.compiler.tree`), so templates are
 instances of their stages and ``pick``/``place``/``simple_grasp``/
-``simple_ungrasp`` are MTC's subtrees. Stage classes are imported lazily from
-the registry's ``implementation`` paths and built as ``Cls(name, **keys)`` with
-Python values. Properties of ``properties:`` are set on the containers, every
+``simple_ungrasp`` are MTC's subtrees. Engine classes are imported lazily
+from the registry (:meth:`~taskc.spec.registry.StageType.engine`; a template's
+container is its template type's engine class) and built as ``Cls(name, **keys)``
+with Python values. Properties of ``properties:`` are set on the containers, every
 container passes the inheritable ones down (MTC ``exposeTo`` +
 ``configureInitFrom(PARENT)``), and stages that read them inherit them at
 ``init``. Planners under ``planners:`` are instantiated once and shared.
@@ -12,7 +13,6 @@ container passes the inheritable ones down (MTC ``exposeTo`` +
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -29,13 +29,6 @@ from taskc.spec import registry
 from taskc.spec.planners import PLANNER_KINDS
 from taskc.spec.properties import INHERITABLE
 from taskc.spec.validate import LoadedTask
-
-_TEMPLATE_CLASSES = {
-    "pick": "taskc.stages.pick:Pick",
-    "place": "taskc.stages.pick:Place",
-    "simple_grasp": "taskc.stages.simple_grasp:SimpleGrasp",
-    "simple_ungrasp": "taskc.stages.simple_grasp:SimpleUnGrasp",
-}
 
 
 @dataclass
@@ -61,11 +54,6 @@ class CompiledTask:
     def stage_of(self, node: Node) -> Stage:
         """The stage built for ``node``."""
         return self.stages[id(node)]
-
-
-def _import(path: str) -> Any:
-    module, _, name = path.partition(":")
-    return getattr(importlib.import_module(module), name)
 
 
 def _kind(data: dict[str, Any]) -> str:
@@ -199,12 +187,7 @@ class Builder:
             from taskc.stages.merge_motions import merge_motions
 
             kwargs.setdefault("merge", merge_motions)
-        if node.template is not None:
-            cls = _import(_TEMPLATE_CLASSES[node.template])
-        else:
-            implementation = registry.get(node.type).implementation
-            assert implementation is not None
-            cls = _import(implementation)
+        cls = registry.get(node.template or node.type).engine()
         children = [self.build(child) for child in node.children]
         if node.role == "wrapper":
             stage = cls(node.name, children[0], **kwargs)

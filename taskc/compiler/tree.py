@@ -214,7 +214,7 @@ class Expander:
         """MTC SimpleGrasp (IK, allow, close, attach) / SimpleUnGrasp (IK, detach, open, forbid)."""
         here = spec.yaml_path
         node = Node("serial", spec.name, here, instance=inst, template=spec.TYPE)
-        for key in ("eef", "object", "ik_frame", "max_ik_solutions"):
+        for key in sorted(registry.get(spec.TYPE).reads):
             if getattr(spec, key) is not None:
                 node.properties[key] = getattr(spec, key)
         ik = self._synth("compute_ik", "compute ik", here, inst, timeout=spec.timeout)

@@ -1,20 +1,24 @@
-"""The one registry of stage types, keyed by YAML type: schema model, role, properties, class.
+"""The one registry of stage types, keyed by YAML type, derived from the stage spec classes.
 
-The schema (:mod:`taskc.spec.task`), ``taskc stages`` and the compiler all read
-this registry, so a stage type cannot exist in one and not the others. The
-compiler imports each stage class lazily from :attr:`StageType.implementation`.
+A stage type is defined once, by its spec class (:class:`~taskc.spec.stages.base.StageNode`
+subclass): fields, defaults and descriptions, ``TYPE``, ``ROLE`` and ``ENGINE``.
+:meth:`StageType.of` derives the entry from it; the schema (:mod:`taskc.spec.task`),
+``taskc stages`` and the compiler all read this registry, so a stage type cannot
+exist in one and not the others. The compiler imports each engine class lazily
+with :meth:`StageType.engine` (a test imports every one, so a wrong path fails).
 """
 
 from __future__ import annotations
 
+import importlib
 import inspect
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
-from typing import Any, Literal
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
 
 from taskc.errors import unknown_name
 from taskc.spec.properties import INHERITABLE
-from taskc.spec.stages.base import ContainerSpec, StageNode, WrapperSpec
+from taskc.spec.stages.base import ContainerSpec, Role, StageNode, WrapperSpec
 from taskc.spec.stages.containers import (
     AlternativesSpec,
     FallbacksSpec,
@@ -39,27 +43,6 @@ from taskc.spec.stages.wrappers import (
     PredicateFilterSpec,
 )
 
-Role = Literal[
-    "generator",
-    "propagator",
-    "forward",
-    "backward",
-    "connect",
-    "container-serial",
-    "container-alternatives",
-    "container-fallbacks",
-    "container-merger",
-    "wrapper",
-    "use",
-]
-"""The interface role of a stage type, MTC style.
-
-``generator`` writes both sides (GENERATE), ``propagator`` is either way (AUTO,
-resolved from its neighbours), ``forward``/``backward`` are fixed propagators,
-``connect`` reads both sides (CONNECT); containers and wrappers take their
-interface from their children; ``use`` is replaced by its template.
-"""
-
 CONTAINER_ROLES: frozenset[Role] = frozenset(
     {"container-serial", "container-alternatives", "container-fallbacks", "container-merger"}
 )
@@ -73,13 +56,11 @@ class StageType:
         yaml_type: The YAML key that introduces the stage, e.g. ``move_to``.
         params: The pydantic model of the stage's keys.
         role: Its interface role (see :data:`Role`).
-        implementation: ``"module:Class"`` of the stage class, imported lazily by the
+        implementation: ``"module:Class"`` of the engine class, imported lazily by the
             compiler; None for ``use`` (expanded by the compiler).
         reads: The inheritable properties the stage declares: when not set on the
             stage, they come from ``properties:`` of the enclosing containers and
             the task (MTC ``configureInitFrom(PARENT)``).
-        defaults: MTC's defaults of the inheritable properties the stage reads,
-            applied when neither the stage nor a parent sets them.
         builtin: False for stage types registered by plugins.
     """
 
@@ -88,8 +69,34 @@ class StageType:
     role: Role
     implementation: str | None
     reads: frozenset[str] = frozenset()
-    defaults: Mapping[str, Any] = field(default_factory=dict)
     builtin: bool = True
+
+    @classmethod
+    def of(cls, params: type[StageNode], *, builtin: bool = True) -> StageType:
+        """The entry a stage spec class defines.
+
+        Args:
+            params: The spec class, with ``TYPE``, ``ROLE`` and ``ENGINE`` set; the
+                inheritable properties it reads are its fields named like one
+                (:data:`~taskc.spec.properties.INHERITABLE`).
+            builtin: False for a plugin's stage type.
+        """
+        reads = frozenset(name for name in params.model_fields if name in INHERITABLE)
+        return cls(params.TYPE, params, params.ROLE, params.ENGINE, reads, builtin)
+
+    def engine(self) -> type[Any]:
+        """The engine class, imported now (heavy: pinocchio and the solvers).
+
+        Raises:
+            ImportError: The module of :attr:`implementation` cannot be imported.
+            AttributeError: The module has no such class.
+            ValueError: The type has no engine class (``use``).
+        """
+        if self.implementation is None:
+            raise ValueError(f"stage type '{self.yaml_type}' is expanded, it has no engine class")
+        module, _, name = self.implementation.partition(":")
+        found: type[Any] = getattr(importlib.import_module(module), name)
+        return found
 
     @property
     def summary(self) -> str:
@@ -117,88 +124,38 @@ class StageType:
         return "monitor" in self.params.model_fields
 
 
-def _entry(
-    params: type[StageNode],
-    role: Role,
-    implementation: str | None,
-    reads: tuple[str, ...] = (),
-    defaults: Mapping[str, Any] | None = None,
-) -> StageType:
-    return StageType(params.TYPE, params, role, implementation, frozenset(reads), defaults or {})
-
-
-_S = "taskc.stages"
-_C = "taskc.core"
-_BUILTINS: tuple[StageType, ...] = (
-    _entry(CurrentStateSpec, "generator", f"{_S}.current_state:CurrentState"),
-    _entry(FixedStateSpec, "generator", f"{_S}.fixed_state:FixedState"),
-    _entry(
-        MoveToSpec, "propagator", f"{_S}.move_to:MoveTo", ("group", "ik_frame", "path_constraints")
-    ),
-    _entry(
+_BUILTINS: tuple[StageType, ...] = tuple(
+    StageType.of(params)
+    for params in (
+        CurrentStateSpec,
+        FixedStateSpec,
+        MoveToSpec,
         MoveRelativeSpec,
-        "propagator",
-        f"{_S}.move_relative:MoveRelative",
-        ("group", "ik_frame", "path_constraints"),
-    ),
-    _entry(ConnectSpec, "connect", f"{_S}.connect:Connect", ("path_constraints",)),
-    _entry(
+        ConnectSpec,
         ComputeIKSpec,
-        "wrapper",
-        f"{_S}.compute_ik:ComputeIK",
-        ("eef", "group", "ik_frame", "max_ik_solutions"),
-        {"max_ik_solutions": 1},
-    ),
-    _entry(GeneratePoseSpec, "generator", f"{_S}.generate_pose:GeneratePose"),
-    _entry(
+        GeneratePoseSpec,
         GenerateGraspPoseSpec,
-        "generator",
-        f"{_S}.generate_grasp_pose:GenerateGraspPose",
-        ("eef", "object", "pregrasp", "grasp"),
-    ),
-    _entry(
         GeneratePlacePoseSpec,
-        "generator",
-        f"{_S}.generate_place_pose:GeneratePlacePose",
-        ("object",),
-    ),
-    _entry(GenerateRandomPoseSpec, "generator", f"{_S}.generate_random_pose:GenerateRandomPose"),
-    _entry(ModifySceneSpec, "propagator", f"{_S}.modify_scene:ModifyScene"),
-    _entry(
-        FixCollisionObjectsSpec, "propagator", f"{_S}.fix_collision_objects:FixCollisionObjects"
-    ),
-    _entry(PredicateFilterSpec, "wrapper", f"{_S}.predicate_filter:PredicateFilter", ("object",)),
-    _entry(PassThroughSpec, "wrapper", f"{_S}.pass_through:PassThrough"),
-    _entry(LimitSolutionsSpec, "wrapper", f"{_C}.limit:LimitSolutions"),
-    _entry(NoOpSpec, "propagator", f"{_S}.noop:NoOp"),
-    _entry(PickSpec, "container-serial", f"{_S}.pick:Pick", ("eef", "object")),
-    _entry(PlaceSpec, "container-serial", f"{_S}.pick:Place", ("eef", "object")),
-    _entry(
+        GenerateRandomPoseSpec,
+        ModifySceneSpec,
+        FixCollisionObjectsSpec,
+        PredicateFilterSpec,
+        PassThroughSpec,
+        LimitSolutionsSpec,
+        NoOpSpec,
+        PickSpec,
+        PlaceSpec,
         SimpleGraspSpec,
-        "container-serial",
-        f"{_S}.simple_grasp:SimpleGrasp",
-        ("eef", "object", "ik_frame", "max_ik_solutions"),
-        {"max_ik_solutions": 1},
-    ),
-    _entry(
         SimpleUngraspSpec,
-        "container-serial",
-        f"{_S}.simple_grasp:SimpleUnGrasp",
-        ("eef", "object", "ik_frame", "max_ik_solutions"),
-        {"max_ik_solutions": 1},
-    ),
-    _entry(SerialSpec, "container-serial", f"{_C}.serial:SerialContainer"),
-    _entry(AlternativesSpec, "container-alternatives", f"{_C}.parallel:Alternatives"),
-    _entry(FallbacksSpec, "container-fallbacks", f"{_C}.fallbacks:Fallbacks"),
-    _entry(MergerSpec, "container-merger", f"{_C}.merger:Merger"),
-    _entry(UseSpec, "use", None),
-    _entry(
+        SerialSpec,
+        AlternativesSpec,
+        FallbacksSpec,
+        MergerSpec,
+        UseSpec,
         MoveAlongSpec,
-        "propagator",
-        f"{_S}.move_along:MoveAlong",
-        ("group", "ik_frame", "path_constraints"),
-    ),
+    )
 )
+"""The built-in stage types, in the order ``taskc stages`` lists them."""
 
 _REGISTRY: dict[str, StageType] = {entry.yaml_type: entry for entry in _BUILTINS}
 
@@ -236,18 +193,22 @@ def find(yaml_type: str) -> StageType | None:
     return _REGISTRY.get(yaml_type)
 
 
-def register(entry: StageType) -> None:
+def register(entry: StageType | type[StageNode]) -> None:
     """Add a stage type from a plugin; task files can use it from then on.
 
     Args:
-        entry: The new stage type, with ``builtin=False``; its ``params`` must
-            subclass :class:`~taskc.spec.stages.base.StageSpec`, set ``TYPE`` and
-            have a first field ``name`` aliased to the YAML type. A plugin stage
-            holds no child stages (the JSON Schema lists only built-in types).
+        entry: The new stage type: its spec class (``TYPE``, ``ROLE`` and ``ENGINE``
+            set; the entry is :meth:`StageType.of` it), or a ``StageType`` with
+            ``builtin=False``. The spec class must subclass
+            :class:`~taskc.spec.stages.base.StageSpec` and have a first field
+            ``name`` aliased to the YAML type. A plugin stage holds no child
+            stages (the JSON Schema lists only built-in types).
 
     Raises:
         ValueError: If the YAML type is taken, or the entry is inconsistent.
     """
+    if not isinstance(entry, StageType):
+        entry = StageType.of(entry, builtin=False)
     if entry.yaml_type in _REGISTRY:
         raise ValueError(f"stage type '{entry.yaml_type}' is already registered")
     if entry.builtin:
@@ -284,6 +245,8 @@ def check_entry(entry: StageType) -> None:
         raise ValueError(
             f"the first field of {params.__name__} must be aliased '{entry.yaml_type}'"
         )
+    if entry.implementation is None and entry.role != "use":
+        raise ValueError(f"{params.__name__} names no engine class (set ENGINE)")
     for prop in entry.reads:
         if prop not in INHERITABLE:
             raise ValueError(f"'{prop}' is not an inheritable property ({', '.join(INHERITABLE)})")

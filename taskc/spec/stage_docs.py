@@ -44,6 +44,8 @@ class KeyDoc:
     required: bool
     default: str | None
     description: str
+    inherited: bool = False
+    """True for an inheritable property: when not set, it comes from ``properties:``."""
 
 
 def _type_of(node: dict[str, Any]) -> str:
@@ -109,10 +111,32 @@ def stage_keys(yaml_type: str) -> list[KeyDoc]:
     docs = []
     for key, node in schema["properties"].items():
         default = json.dumps(node["default"]) if "default" in node else None
+        if key in entry.params.INHERITED_DEFAULTS:
+            default = json.dumps(entry.params.default(key))
         docs.append(
-            KeyDoc(key, _type_of(node), key in required, default, node.get("description", ""))
+            KeyDoc(
+                key,
+                _type_of(node),
+                key in required,
+                default,
+                node.get("description", ""),
+                key in entry.reads,
+            )
         )
     return docs
+
+
+def default_text(doc: KeyDoc) -> str:
+    """How a key's default reads in the references: ``required``, ``inherited, default 1``...
+
+    An empty string for an optional key without a default.
+    """
+    if doc.required:
+        return "required"
+    default = None if doc.default in (None, "null") else doc.default
+    if doc.inherited:
+        return "inherited" + (f", default {default}" if default is not None else "")
+    return "" if default is None else f"default {default}"
 
 
 def stage_summary_table() -> list[tuple[str, str, str]]:
@@ -135,12 +159,7 @@ def stage_text(yaml_type: str) -> str:
         lines.append(f"  implemented by: {entry.implementation}")
     lines += ["", "  keys:"]
     for doc in stage_keys(yaml_type):
-        if doc.required:
-            flag = "required"
-        elif doc.default in (None, "null"):
-            flag = "optional"
-        else:
-            flag = f"default {doc.default}"
+        flag = default_text(doc) or "optional"
         lines.append(f"    {doc.key}: {doc.type}" + (f"  [{flag}]" if flag else ""))
         if doc.description:
             lines.append(f"        {doc.description}")

@@ -14,10 +14,10 @@ from taskc.core.stage import Stage
 from taskc.errors import ConfigError, TaskcError
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
+from taskc.spec.properties import INHERITABLE
 from taskc.stages.frames import WORLD, FramePose, IKFrame
 
 __all__ = [
-    "INHERITED",
     "PAIR_SEPARATOR",
     "StateSpec",
     "apply_state",
@@ -83,7 +83,7 @@ def scene_of(scene: Any) -> PlanningScene:
     return scene
 
 
-def declare_pass_through(stage: Stage, names: Iterable[str] = INHERITED) -> None:
+def declare_pass_through(stage: Stage, names: Iterable[str] = INHERITABLE) -> None:
     """Declare ``names`` (any type) that ``stage`` does not declare, inherited from its parent.
 
     A wrapper declares the inheritable properties so that its child can inherit

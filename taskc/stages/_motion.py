@@ -16,6 +16,7 @@ from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver, SolverResult
 from taskc.solvers.constraints import OrientationConstraint
+from taskc.spec.stages.motion import MOTION_TIMEOUT
 from taskc.stages.frames import IKFrame
 
 __all__ = [
@@ -34,9 +35,6 @@ __all__ = [
     "task_robot",
     "timed_trajectory",
 ]
-
-MOTION_TIMEOUT = 1.0
-"""MTC's default ``timeout`` (s) of MoveTo, MoveRelative and Connect."""
 
 JOIN_TOLERANCE = 1e-6
 """A trajectory end further than this (rad or m) from its state is left alone, not snapped."""

@@ -23,6 +23,7 @@ from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene, SceneError
 from taskc.solvers.constraints import OrientationConstraint, bind_constraints, constraint_problem
 from taskc.solvers.frames import resolve_frame
+from taskc.spec.stages.wrappers import ComputeIKSpec
 from taskc.stages._gen_common import (
     StateSpec,
     apply_state,
@@ -45,14 +46,14 @@ from taskc.stages.frames import FramePose, IKFrame
 
 __all__ = ["IK_ATTEMPTS", "IK_TIMEOUT", "ComputeIK"]
 
-IK_ATTEMPTS = 64
+IK_ATTEMPTS: int = ComputeIKSpec.default("max_ik_attempts")
 """Default IK attempts per target pose (the seed state, then random seeds).
 
 The search is bounded by this count, not by time, so that the same task seed
 gives the same IK solutions on any machine (about 40 ms per unreachable Panda
 target here, close to MTC's 0.05 s kinematics timeout)."""
 
-IK_TIMEOUT = 1.0
+IK_TIMEOUT: float = ComputeIKSpec.default("timeout")
 """Default safety-net IK time per target pose (s).
 
 Only reached on a very slow or overloaded machine; when it is, the result
@@ -157,8 +158,8 @@ class ComputeIK(Wrapper):
         group: str | None = None,
         ik_frame: IKFrame | str | None = None,
         max_ik_solutions: int | None = None,
-        min_solution_distance: float = 0.1,
-        ignore_collisions: bool = False,
+        min_solution_distance: float = ComputeIKSpec.default("min_solution_distance"),
+        ignore_collisions: bool = ComputeIKSpec.default("ignore_collisions"),
         default_pose: StateSpec | None = None,
         constraints: Sequence[OrientationConstraint] | OrientationConstraint | None = None,
         target_pose: FramePose | pin.SE3 | None = None,
@@ -175,11 +176,24 @@ class ComputeIK(Wrapper):
         p.declare("eef", str, description="The end effector whose parent group is solved for.")
         p.declare("group", str, description="The group solved for (default: the eef's parent).")
         p.declare("ik_frame", (IKFrame, str), description="The frame placed at the target.")
-        p.declare("max_ik_solutions", int, 1, "IK solutions per target pose, at most.")
         p.declare(
-            "min_solution_distance", float, 0.1, "Smallest joint distance between solutions (rad)."
+            "max_ik_solutions",
+            int,
+            ComputeIKSpec.default("max_ik_solutions"),
+            "IK solutions per target pose, at most.",
         )
-        p.declare("ignore_collisions", bool, False, "Accept solutions in collision.")
+        p.declare(
+            "min_solution_distance",
+            float,
+            ComputeIKSpec.default("min_solution_distance"),
+            "Smallest joint distance between solutions (rad).",
+        )
+        p.declare(
+            "ignore_collisions",
+            bool,
+            ComputeIKSpec.default("ignore_collisions"),
+            "Accept solutions in collision.",
+        )
         p.declare("default_pose", None, description="The state solution costs are measured to.")
         p.declare("constraints", tuple, (), "Orientation constraints solutions must satisfy.")
         p.declare("target_pose", FramePose, description="The pose the ik_frame is moved to.")

@@ -24,6 +24,7 @@ from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver
 from taskc.solvers.constraints import OrientationConstraint
+from taskc.spec.stages.motion import ConnectSpec
 from taskc.stages._motion import (
     JOIN_TOLERANCE,
     declare_motion_properties,
@@ -40,6 +41,7 @@ from taskc.stages._motion_merge import incompatibility, merge_parallel
 __all__ = ["Connect", "MergeMode"]
 
 MergeMode = Literal["sequential", "waypoints"]
+_MERGE_MODE: MergeMode = ConnectSpec.default("merge_mode")
 
 #: MTC: joints no planner moves must agree within this (rad or m) between start and end.
 JOINT_TOLERANCE = 1e-4
@@ -95,8 +97,8 @@ class Connect(Connecting):
         name: str = "connect",
         *,
         planners: Mapping[str, Solver] | Sequence[tuple[str, Solver]],
-        merge_mode: MergeMode = "waypoints",
-        max_distance: float = 1e-2,
+        merge_mode: MergeMode = _MERGE_MODE,
+        max_distance: float = ConnectSpec.default("max_distance"),
         path_constraints: Sequence[OrientationConstraint] | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,
@@ -120,8 +122,18 @@ class Connect(Connecting):
             with_ik_frame=False,
         )
         props = self.properties
-        props.declare("merge_mode", str, "waypoints", "waypoints (merge groups) or sequential.")
-        props.declare("max_distance", (float, int), 1e-2, "Largest end-point deviation.")
+        props.declare(
+            "merge_mode",
+            str,
+            ConnectSpec.default("merge_mode"),
+            "waypoints (merge groups) or sequential.",
+        )
+        props.declare(
+            "max_distance",
+            (float, int),
+            ConnectSpec.default("max_distance"),
+            "Largest end-point deviation.",
+        )
         props.set("merge_mode", merge_mode)
         props.set("max_distance", max_distance)
         self.num_skipped_pairs = 0

@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from taskc.scene import PlanningScene
+from taskc.spec.stages.states import CurrentStateSpec
 from taskc.stages._gen_state import SceneGenerator
 
 __all__ = ["CurrentState"]
@@ -39,7 +40,7 @@ class CurrentState(SceneGenerator):
         scene: PlanningScene | None = None,
         *,
         ignore_collisions: bool = False,
-        timeout: float | None = 3.0,
+        timeout: float | None = CurrentStateSpec.default("timeout"),
         **kwargs: Any,
     ) -> None:
         super().__init__(

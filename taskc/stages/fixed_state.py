@@ -9,6 +9,7 @@ import numpy as np
 from taskc.core.context import InitContext
 from taskc.errors import TaskcError
 from taskc.scene import PlanningScene
+from taskc.spec.stages.states import FixedStateSpec
 from taskc.stages._gen_common import StateSpec, apply_state, error_text, robot_of
 from taskc.stages._gen_state import SceneGenerator
 
@@ -40,7 +41,7 @@ class FixedState(SceneGenerator):
         scene: PlanningScene | None = None,
         state: StateSpec | np.ndarray | None = None,
         *,
-        ignore_collisions: bool = False,
+        ignore_collisions: bool = FixedStateSpec.default("ignore_collisions"),
         **kwargs: Any,
     ) -> None:
         super().__init__(name, scene, ignore_collisions=ignore_collisions, **kwargs)

@@ -17,6 +17,7 @@ from taskc.core.state import InterfaceState
 from taskc.errors import TaskcError, unknown_name
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
+from taskc.spec.stages.generators import GenerateGraspPoseSpec
 from taskc.stages._gen_common import StateSpec, apply_state, error_text, robot_of, task_robot
 from taskc.stages._gen_pose import PoseGenerator
 from taskc.stages.frames import FramePose
@@ -84,8 +85,8 @@ class GenerateGraspPose(PoseGenerator):
         *,
         eef: str | None = None,
         object: str | None = None,
-        angle_delta: float = 0.1,
-        rotation_axis: Sequence[float] = (0.0, 0.0, 1.0),
+        angle_delta: float = GenerateGraspPoseSpec.default("angle_delta"),
+        rotation_axis: Sequence[float] = GenerateGraspPoseSpec.default("rotation_axis"),
         pregrasp: StateSpec | None = None,
         grasp: StateSpec | None = None,
         **kwargs: Any,
@@ -94,8 +95,18 @@ class GenerateGraspPose(PoseGenerator):
         p = self.properties
         p.declare("eef", str, description="The end effector.")
         p.declare("object", str, description="The object to grasp.")
-        p.declare("angle_delta", float, 0.1, "Angle between grasp candidates (rad).")
-        p.declare("rotation_axis", tuple, (0.0, 0.0, 1.0), "Rotation axis in the object frame.")
+        p.declare(
+            "angle_delta",
+            float,
+            GenerateGraspPoseSpec.default("angle_delta"),
+            "Angle between grasp candidates (rad).",
+        )
+        p.declare(
+            "rotation_axis",
+            tuple,
+            GenerateGraspPoseSpec.default("rotation_axis"),
+            "Rotation axis in the object frame.",
+        )
         p.declare("pregrasp", None, description="The end effector's state before grasping.")
         p.declare("grasp", None, description="The end effector's state when grasping.")
         p.configure_init_from("parent", ["eef", "object", "pregrasp", "grasp"])

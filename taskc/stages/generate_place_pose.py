@@ -14,6 +14,7 @@ from taskc.core.solution import Solution, SubTrajectory
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 from taskc.scene import Box, Cylinder, PlanningScene, SceneError, Shape, Sphere
+from taskc.spec.stages.generators import GeneratePlacePoseSpec
 from taskc.stages._gen_common import as_frame_pose
 from taskc.stages._gen_pose import PoseGenerator
 from taskc.stages.frames import WORLD, FramePose, IKFrame
@@ -92,14 +93,19 @@ class GeneratePlacePose(PoseGenerator):
         *,
         object: str | None = None,
         pose: FramePose | pin.SE3 | None = None,
-        allow_z_flip: bool = False,
+        allow_z_flip: bool = GeneratePlacePoseSpec.default("allow_z_flip"),
         **kwargs: Any,
     ) -> None:
         super().__init__(name, monitor, **kwargs)
         p = self.properties
         p.declare("object", str, description="The attached object to place.")
         p.declare("pose", FramePose, description="Where the object frame is placed.")
-        p.declare("allow_z_flip", bool, False, "Also try placing the object upside down.")
+        p.declare(
+            "allow_z_flip",
+            bool,
+            GeneratePlacePoseSpec.default("allow_z_flip"),
+            "Also try placing the object upside down.",
+        )
         p.configure_init_from("parent", ["object"])
         if object is not None:
             p.set("object", object)

@@ -14,6 +14,7 @@ from taskc.core.context import InitContext
 from taskc.core.properties import PropertyError
 from taskc.core.solution import Solution
 from taskc.core.stage import Stage
+from taskc.spec.stages.generators import GenerateRandomPoseSpec
 from taskc.stages._gen_common import as_frame_pose
 from taskc.stages._gen_pose import PoseGenerator
 from taskc.stages.frames import FramePose
@@ -103,14 +104,19 @@ class GenerateRandomPose(PoseGenerator):
         *,
         pose: FramePose | pin.SE3 | None = None,
         sample: Iterable[PoseSampler | Mapping[str, Any] | Sequence[Any]] = (),
-        max_solutions: int = 20,
-        timeout: float | None = 1.0,
+        max_solutions: int = GenerateRandomPoseSpec.default("max_solutions"),
+        timeout: float | None = GenerateRandomPoseSpec.default("timeout"),
         **kwargs: Any,
     ) -> None:
         super().__init__(name, monitor, timeout=timeout, **kwargs)
         p = self.properties
         p.declare("pose", FramePose, description="The seed pose.")
-        p.declare("max_solutions", int, 20, "Most poses spawned per monitored solution.")
+        p.declare(
+            "max_solutions",
+            int,
+            GenerateRandomPoseSpec.default("max_solutions"),
+            "Most poses spawned per monitored solution.",
+        )
         if pose is not None:
             p.set("pose", as_frame_pose(pose))
         p.set("max_solutions", max_solutions)

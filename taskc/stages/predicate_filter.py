@@ -14,6 +14,7 @@ from taskc.core.solution import Solution, WrappedSolution
 from taskc.core.stage import Stage
 from taskc.errors import closest
 from taskc.scene import PlanningScene
+from taskc.spec.stages.wrappers import PredicateFilterSpec
 from taskc.stages._gen_common import declare_marker_ns, declare_pass_through, with_cost
 
 __all__ = ["BUILTIN_PREDICATES", "Predicate", "PredicateFilter", "load_predicate"]
@@ -133,7 +134,7 @@ class PredicateFilter(Wrapper):
         *,
         predicate: str | Predicate | None = None,
         object: str | None = None,
-        ignore_filter: bool = False,
+        ignore_filter: bool = PredicateFilterSpec.default("ignore_filter"),
         marker_ns: str | None = None,
         cost: CostTerm | CostFunction | float | None = None,
         **kwargs: Any,
@@ -143,7 +144,12 @@ class PredicateFilter(Wrapper):
         p = self.properties
         p.declare("predicate", None, description="The test each child solution must pass.")
         p.declare("object", str, description="The object built-in predicates test.")
-        p.declare("ignore_filter", bool, False, "Pass every solution on.")
+        p.declare(
+            "ignore_filter",
+            bool,
+            PredicateFilterSpec.default("ignore_filter"),
+            "Pass every solution on.",
+        )
         p.configure_init_from("parent", ["object"])
         declare_pass_through(self)
         if predicate is not None:

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import importlib
-import importlib.util
 import re
 import typing
+from typing import ClassVar
 
 import pytest
 from typer.testing import CliRunner
@@ -55,7 +54,7 @@ def test_entry_is_consistent(yaml_type: str) -> None:
         stage_type = entry.params.model_fields[prop].annotation
         inherited = PropertiesSpec.model_fields[prop].annotation
         assert stage_type == inherited, f"{yaml_type}.{prop} differs from properties.{prop}"
-    assert set(entry.defaults) <= entry.reads
+    assert set(entry.params.INHERITED_DEFAULTS) <= entry.reads
 
 
 def test_every_inheritable_property_is_read_by_some_stage() -> None:
@@ -95,7 +94,7 @@ def test_cli_stages() -> None:
         assert one.exit_code == 0, one.output
         assert one.stdout.startswith(f"{yaml_type}  (")
     detail = runner.invoke(app, ["stages", "compute_ik"]).stdout
-    assert "max_ik_solutions: integer ≥ 1  [optional]" in detail
+    assert "max_ik_solutions: integer ≥ 1  [inherited, default 1]" in detail
     assert "min_solution_distance: number ≥ 0  [default 0.1]" in detail
     bad = runner.invoke(app, ["stages", "movto"])
     assert bad.exit_code == 1
@@ -103,15 +102,38 @@ def test_cli_stages() -> None:
 
 
 @pytest.mark.parametrize("yaml_type", DESIGN_TYPES)
-def test_implementation_exists_once_its_module_does(yaml_type: str) -> None:
+def test_every_engine_class_imports_and_is_a_stage(yaml_type: str) -> None:
+    from taskc.core.stage import Stage
+
     entry = registry.get(yaml_type)
-    if entry.implementation is None:
-        pytest.skip("expanded by the compiler")
-    module, _, cls = entry.implementation.partition(":")
-    try:
-        found = importlib.util.find_spec(module)
-    except ModuleNotFoundError:
-        found = None
-    if found is None:
-        pytest.skip(f"{module} is not written yet")
-    assert hasattr(importlib.import_module(module), cls)
+    if yaml_type == "use":
+        assert entry.implementation is None  # expanded by the compiler
+        return
+    cls = entry.engine()
+    assert issubclass(cls, Stage), f"{entry.implementation} is not a Stage"
+    assert f"{cls.__module__}:{cls.__qualname__}" == entry.implementation
+
+
+def test_a_typo_in_an_engine_path_fails_the_import() -> None:
+    from taskc.spec.stages.scene_ops import NoOpSpec
+
+    class TypoSpec(NoOpSpec):
+        ENGINE: ClassVar[str | None] = "taskc.stages.nop:NoOp"
+
+    class WrongClassSpec(NoOpSpec):
+        ENGINE: ClassVar[str | None] = "taskc.stages.noop:Noop"
+
+    with pytest.raises(ModuleNotFoundError, match=r"taskc\.stages\.nop"):
+        registry.StageType.of(TypoSpec).engine()
+    with pytest.raises(AttributeError, match="Noop"):
+        registry.StageType.of(WrongClassSpec).engine()
+
+
+def test_the_entry_is_derived_from_the_spec_class() -> None:
+    from taskc.spec.stages.wrappers import ComputeIKSpec
+
+    entry = registry.get("compute_ik")
+    assert entry == registry.StageType.of(ComputeIKSpec)
+    assert entry.role == ComputeIKSpec.ROLE == "wrapper"
+    assert entry.implementation == ComputeIKSpec.ENGINE == "taskc.stages.compute_ik:ComputeIK"
+    assert entry.reads == {"eef", "group", "ik_frame", "max_ik_solutions"}

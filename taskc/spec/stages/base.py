@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from typing import TYPE_CHECKING, Annotated, ClassVar, Literal, TypeAlias
+from collections.abc import Iterator, Mapping
+from typing import TYPE_CHECKING, Annotated, Any, ClassVar, Literal, TypeAlias
 
 from annotated_types import Len
 from pydantic import Field, PrivateAttr
+from pydantic_core import PydanticUndefined
 
 from taskc.spec.costs import CostTerm
 from taskc.spec.fields import Bool, Name, Names, Positive, SpecModel
@@ -23,12 +24,75 @@ NAME_DESCRIPTION = (
 )
 PropagationDirection = Literal["forward", "backward"]
 
+Role = Literal[
+    "generator",
+    "propagator",
+    "forward",
+    "backward",
+    "connect",
+    "container-serial",
+    "container-alternatives",
+    "container-fallbacks",
+    "container-merger",
+    "wrapper",
+    "use",
+]
+"""The interface role of a stage type, MTC style.
+
+``generator`` writes both sides (GENERATE), ``propagator`` is either way (AUTO,
+resolved from its neighbours), ``forward``/``backward`` are fixed propagators,
+``connect`` reads both sides (CONNECT); containers and wrappers take their
+interface from their children; ``use`` is replaced by its template.
+"""
+
 
 class StageNode(SpecModel):
-    """Anything that can stand in a stage list: a stage, or a ``use:`` of a template."""
+    """Anything that can stand in a stage list: a stage, or a ``use:`` of a template.
+
+    A stage type is defined once, by its subclass: the pydantic fields are its
+    YAML keys (types, defaults, descriptions), and the class variables below say
+    the rest. The registry (:mod:`taskc.spec.registry`), the JSON Schema, ``taskc
+    stages`` and the compiler are derived from it, and the engine class reads its
+    defaults back with :meth:`default`. The inheritable properties a stage reads
+    are its fields named like one of :data:`taskc.spec.properties.INHERITABLE`.
+    """
 
     TYPE: ClassVar[str] = ""
     """The YAML type key, e.g. ``move_to``."""
+
+    ROLE: ClassVar[Role] = "propagator"
+    """The interface role (see :data:`Role`)."""
+
+    ENGINE: ClassVar[str | None] = None
+    """``"module:Class"`` of the engine stage class, imported only by the compiler
+    (None: expanded by the compiler, like ``use``)."""
+
+    INHERITED_DEFAULTS: ClassVar[Mapping[str, Any]] = {}
+    """MTC's defaults of inheritable properties this stage reads, applied by its
+    engine class when neither the stage nor a parent sets them (the spec field
+    itself defaults to None: "inherit")."""
+
+    @classmethod
+    def default(cls, key: str) -> Any:
+        """The default of one key, as the engine class applies it.
+
+        Args:
+            key: A field name of this stage type.
+
+        Returns:
+            :attr:`INHERITED_DEFAULTS` of the key, else the field's default.
+
+        Raises:
+            KeyError: The key has no default (it is required) or does not exist.
+        """
+        if key in cls.INHERITED_DEFAULTS:
+            return cls.INHERITED_DEFAULTS[key]
+        field = cls.model_fields[key]
+        if field.default_factory is not None:
+            return field.default_factory()  # type: ignore[call-arg]
+        if field.default is PydanticUndefined:
+            raise KeyError(f"{cls.__name__}.{key} is required, it has no default")
+        return field.default
 
     _yaml_path: YamlPath = PrivateAttr(default=())
 

@@ -19,7 +19,7 @@ from taskc.spec.fields import (
     spec_error,
 )
 from taskc.spec.geometry import Pose, RobotState
-from taskc.spec.stages.base import NAME_DESCRIPTION, StageSpec
+from taskc.spec.stages.base import NAME_DESCRIPTION, Role, StageSpec
 
 MONITOR_DESCRIPTION = (
     "The monitored stage whose solutions trigger this generator: its path from the "
@@ -37,6 +37,8 @@ class GeneratePoseSpec(MonitoringGeneratorSpec):
     """Spawns one target pose per monitored solution (MTC GeneratePose); wrap it in compute_ik."""
 
     TYPE: ClassVar[str] = "generate_pose"
+    ROLE: ClassVar[Role] = "generator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.generate_pose:GeneratePose"
     name: Name = Field(alias="generate_pose", description=NAME_DESCRIPTION)
     pose: Pose = Field(description="The target pose {frame, xyz, rpy}.")
 
@@ -49,6 +51,8 @@ class GenerateGraspPoseSpec(MonitoringGeneratorSpec):
     """
 
     TYPE: ClassVar[str] = "generate_grasp_pose"
+    ROLE: ClassVar[Role] = "generator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.generate_grasp_pose:GenerateGraspPose"
     name: Name = Field(alias="generate_grasp_pose", description=NAME_DESCRIPTION)
     eef: Name | None = Field(default=None, description="The end effector (inherited if not set).")
     object: Name | None = Field(
@@ -90,6 +94,8 @@ class GeneratePlacePoseSpec(MonitoringGeneratorSpec):
     """
 
     TYPE: ClassVar[str] = "generate_place_pose"
+    ROLE: ClassVar[Role] = "generator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.generate_place_pose:GeneratePlacePose"
     name: Name = Field(alias="generate_place_pose", description=NAME_DESCRIPTION)
     object: Name | None = Field(
         default=None, description="The attached object to place (inherited if not set)."
@@ -118,6 +124,8 @@ class GenerateRandomPoseSpec(MonitoringGeneratorSpec):
     """Spawns the seed pose, then random samples around it (MTC GenerateRandomPose)."""
 
     TYPE: ClassVar[str] = "generate_random_pose"
+    ROLE: ClassVar[Role] = "generator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.generate_random_pose:GenerateRandomPose"
     name: Name = Field(alias="generate_random_pose", description=NAME_DESCRIPTION)
     timeout: Positive | None = Field(default=1.0, description="Sampling time limit in s.")
     pose: Pose = Field(description="The seed pose {frame, xyz, rpy}.")

@@ -16,8 +16,12 @@ from taskc.spec.stages.base import (
     DirectedSpec,
     PropagationDirection,
     PropagatorSpec,
+    Role,
     StageSpec,
 )
+
+MOTION_TIMEOUT = 1.0
+"""MTC's default ``timeout`` (s) of MoveTo, MoveRelative and Connect (and move_along)."""
 
 PLANNER_DESCRIPTION = "The planner: a name from 'planners:' or an inline definition."
 GROUP_DESCRIPTION = "The planning group that moves (inherited if not set)."
@@ -35,8 +39,12 @@ class MoveToSpec(DirectedSpec):
     """
 
     TYPE: ClassVar[str] = "move_to"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.move_to:MoveTo"
     name: Name = Field(alias="move_to", description=NAME_DESCRIPTION)
-    timeout: Positive | None = Field(default=1.0, description="Planning time limit in s.")
+    timeout: Positive | None = Field(
+        default=MOTION_TIMEOUT, description="Planning time limit in s."
+    )
     planner: PlannerRef = Field(description=PLANNER_DESCRIPTION)
     group: Name | None = Field(default=None, description=GROUP_DESCRIPTION)
     goal: Goal = Field(
@@ -59,8 +67,12 @@ class MoveRelativeSpec(PropagatorSpec):
     """
 
     TYPE: ClassVar[str] = "move_relative"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.move_relative:MoveRelative"
     name: Name = Field(alias="move_relative", description=NAME_DESCRIPTION)
-    timeout: Positive | None = Field(default=1.0, description="Planning time limit in s.")
+    timeout: Positive | None = Field(
+        default=MOTION_TIMEOUT, description="Planning time limit in s."
+    )
     planner: PlannerRef = Field(description=PLANNER_DESCRIPTION)
     group: Name | None = Field(default=None, description=GROUP_DESCRIPTION)
     ik_frame: IkFrame | None = Field(default=None, description=IK_FRAME_DESCRIPTION)
@@ -103,8 +115,12 @@ class ConnectSpec(StageSpec):
     """
 
     TYPE: ClassVar[str] = "connect"
+    ROLE: ClassVar[Role] = "connect"
+    ENGINE: ClassVar[str | None] = "taskc.stages.connect:Connect"
     name: Name = Field(alias="connect", description=NAME_DESCRIPTION)
-    timeout: Positive | None = Field(default=1.0, description="Planning time limit in s.")
+    timeout: Positive | None = Field(
+        default=MOTION_TIMEOUT, description="Planning time limit in s."
+    )
     planners: Annotated[dict[Name, PlannerRef], Len(1)] = Field(
         description="Planner per group, planned in this order: {panda_arm: sampling, hand: ...}."
     )
@@ -130,8 +146,12 @@ class MoveAlongSpec(DirectedSpec):
     """
 
     TYPE: ClassVar[str] = "move_along"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.move_along:MoveAlong"
     name: Name = Field(alias="move_along", description=NAME_DESCRIPTION)
-    timeout: Positive | None = Field(default=1.0, description="Planning time limit in s.")
+    timeout: Positive | None = Field(
+        default=MOTION_TIMEOUT, description="Planning time limit in s."
+    )
     planner: PlannerRef = Field(description=PLANNER_DESCRIPTION)
     group: Name | None = Field(default=None, description=GROUP_DESCRIPTION)
     ik_frame: IkFrame | None = Field(

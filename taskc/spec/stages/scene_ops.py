@@ -26,6 +26,7 @@ from taskc.spec.stages.base import (
     DirectedSpec,
     PropagationDirection,
     PropagatorSpec,
+    Role,
 )
 
 
@@ -87,6 +88,8 @@ class ModifySceneSpec(DirectedSpec):
     """
 
     TYPE: ClassVar[str] = "modify_scene"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.modify_scene:ModifyScene"
     name: Name = Field(alias="modify_scene", description=NAME_DESCRIPTION)
     add: dict[Name, SceneObject] | None = Field(
         default=None, description="Objects to add, by name (as in scene.objects)."
@@ -119,6 +122,8 @@ class FixCollisionObjectsSpec(PropagatorSpec):
     """Pushes world objects out of collision with the robot (MTC FixCollisionObjects)."""
 
     TYPE: ClassVar[str] = "fix_collision_objects"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.fix_collision_objects:FixCollisionObjects"
     name: Name = Field(alias="fix_collision_objects", description=NAME_DESCRIPTION)
     max_penetration: NonNegative = Field(
         description="Deepest penetration in m that is corrected; deeper is a failure."
@@ -148,4 +153,6 @@ class NoOpSpec(DirectedSpec):
     """Passes the state through unchanged; carries properties, or always succeeds (MTC NoOp)."""
 
     TYPE: ClassVar[str] = "noop"
+    ROLE: ClassVar[Role] = "propagator"
+    ENGINE: ClassVar[str | None] = "taskc.stages.noop:NoOp"
     name: Name = Field(alias="noop", description=NAME_DESCRIPTION)

@@ -9,7 +9,7 @@ from pydantic import Field
 from taskc.spec.fields import Name, Positive, PositiveInt, SpecModel
 from taskc.spec.geometry import Direction, Distance, IkFrame
 from taskc.spec.planners import PlannerRef
-from taskc.spec.stages.base import NAME_DESCRIPTION, WrapperSpec
+from taskc.spec.stages.base import NAME_DESCRIPTION, Role, WrapperSpec
 
 
 class Motion(SpecModel):
@@ -45,6 +45,8 @@ class PickSpec(PickPlaceSpec):
     """Approach, grasp (the child stage, typically simple_grasp), lift (MTC Pick)."""
 
     TYPE: ClassVar[str] = "pick"
+    ROLE: ClassVar[Role] = "container-serial"
+    ENGINE: ClassVar[str | None] = "taskc.stages.pick:Pick"
     name: Name = Field(alias="pick", description=NAME_DESCRIPTION)
     approach_motion: Motion = Field(description="The approach before grasping (planned backward).")
     lift_motion: Motion = Field(description="The lift after grasping.")
@@ -54,6 +56,8 @@ class PlaceSpec(PickPlaceSpec):
     """Lower, ungrasp (the child stage, typically simple_ungrasp), retract (MTC Place)."""
 
     TYPE: ClassVar[str] = "place"
+    ROLE: ClassVar[Role] = "container-serial"
+    ENGINE: ClassVar[str | None] = "taskc.stages.pick:Place"
     name: Name = Field(alias="place", description=NAME_DESCRIPTION)
     place_motion: Motion = Field(description="The motion that sets the object down.")
     retract_motion: Motion = Field(description="The retreat after releasing.")
@@ -81,6 +85,8 @@ class SimpleGraspSpec(SimpleGraspBaseSpec):
     """IK of the grasp poses, allow contact, close the gripper, attach (MTC SimpleGrasp)."""
 
     TYPE: ClassVar[str] = "simple_grasp"
+    ROLE: ClassVar[Role] = "container-serial"
+    ENGINE: ClassVar[str | None] = "taskc.stages.simple_grasp:SimpleGrasp"
     name: Name = Field(alias="simple_grasp", description=NAME_DESCRIPTION)
 
 
@@ -88,4 +94,6 @@ class SimpleUngraspSpec(SimpleGraspBaseSpec):
     """IK of the place poses, detach, open the gripper, forbid contact (MTC SimpleUnGrasp)."""
 
     TYPE: ClassVar[str] = "simple_ungrasp"
+    ROLE: ClassVar[Role] = "container-serial"
+    ENGINE: ClassVar[str | None] = "taskc.stages.simple_grasp:SimpleUnGrasp"
     name: Name = Field(alias="simple_ungrasp", description=NAME_DESCRIPTION)

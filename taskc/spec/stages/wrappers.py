@@ -3,14 +3,15 @@
 from __future__ import annotations
 
 import re
-from typing import ClassVar
+from collections.abc import Mapping
+from typing import Any, ClassVar
 
 from pydantic import Field, field_validator
 
 from taskc.errors import closest
 from taskc.spec.fields import Bool, Name, NonNegative, Positive, PositiveInt, spec_error
 from taskc.spec.geometry import IkFrame, PathConstraints, Pose, RobotState
-from taskc.spec.stages.base import NAME_DESCRIPTION, WrapperSpec
+from taskc.spec.stages.base import NAME_DESCRIPTION, Role, WrapperSpec
 
 
 class ComputeIKSpec(WrapperSpec):
@@ -22,10 +23,13 @@ class ComputeIKSpec(WrapperSpec):
     """
 
     TYPE: ClassVar[str] = "compute_ik"
+    ROLE: ClassVar[Role] = "wrapper"
+    ENGINE: ClassVar[str | None] = "taskc.stages.compute_ik:ComputeIK"
     name: Name = Field(alias="compute_ik", description=NAME_DESCRIPTION)
+    INHERITED_DEFAULTS: ClassVar[Mapping[str, Any]] = {"max_ik_solutions": 1}
     timeout: Positive | None = Field(
-        default=None,
-        description="Safety-net time limit in s per target (default 1 s). The search stops "
+        default=1.0,
+        description="Safety-net time limit in s per target. The search stops "
         "after max_ik_attempts; hitting this limit first makes results machine-dependent.",
     )
     max_ik_attempts: PositiveInt = Field(
@@ -44,7 +48,7 @@ class ComputeIKSpec(WrapperSpec):
         "the eef's parent link or the group's tip).",
     )
     max_ik_solutions: PositiveInt | None = Field(
-        default=None, description="Most IK solutions per target (MTC default 1; inherited)."
+        default=None, description="Most IK solutions per target (inherited if not set)."
     )
     min_solution_distance: NonNegative = Field(
         default=0.1, description="Smallest joint distance between two solutions kept (rad)."
@@ -79,6 +83,8 @@ class PredicateFilterSpec(WrapperSpec):
     """
 
     TYPE: ClassVar[str] = "predicate_filter"
+    ROLE: ClassVar[Role] = "wrapper"
+    ENGINE: ClassVar[str | None] = "taskc.stages.predicate_filter:PredicateFilter"
     name: Name = Field(alias="predicate_filter", description=NAME_DESCRIPTION)
     predicate: Name = Field(
         description="A built-in predicate (object_not_attached, object_attached) or a "
@@ -106,6 +112,8 @@ class PassThroughSpec(WrapperSpec):
     """Passes the child's solutions on; its ``cost`` can re-cost them (MTC PassThrough)."""
 
     TYPE: ClassVar[str] = "pass_through"
+    ROLE: ClassVar[Role] = "wrapper"
+    ENGINE: ClassVar[str | None] = "taskc.stages.pass_through:PassThrough"
     name: Name = Field(alias="pass_through", description=NAME_DESCRIPTION)
 
 
@@ -113,5 +121,7 @@ class LimitSolutionsSpec(WrapperSpec):
     """Passes on only the best max_solutions of the child's solutions (MTC LimitSolutions)."""
 
     TYPE: ClassVar[str] = "limit_solutions"
+    ROLE: ClassVar[Role] = "wrapper"
+    ENGINE: ClassVar[str | None] = "taskc.core.limit:LimitSolutions"
     name: Name = Field(alias="limit_solutions", description=NAME_DESCRIPTION)
     max_solutions: PositiveInt = Field(description="How many solutions are passed on.")
