@@ -19,15 +19,17 @@ from typing import Any
 from taskc.compiler import convert
 from taskc.compiler.monitors import MonitorError, generated_value, resolve_monitor
 from taskc.compiler.robot_names import config_path
+from taskc.compiler.scene import build_scene, placed_object
 from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
 from taskc.core.container import ContainerBase
 from taskc.core.flags import Direction
 from taskc.core.stage import Stage
 from taskc.core.task import Task
-from taskc.errors import ConfigError
+from taskc.errors import ConfigError, Diagnostic
 from taskc.spec import registry
 from taskc.spec.planners import PLANNER_KINDS
 from taskc.spec.properties import INHERITABLE
+from taskc.spec.source import YamlPath
 from taskc.spec.validate import LoadedTask
 
 
@@ -65,18 +67,26 @@ class Builder:
 
     def __init__(self, loaded: LoadedTask) -> None:
         from taskc.robot import load_robot
-        from taskc.scene.serialize import scene_from_dict
 
         self.loaded = loaded
         spec = loaded.spec
         self.robot = load_robot(config_path(spec.robot, loaded.directory or "."))
         q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
-        self.start_scene = scene_from_dict(
-            self.robot, convert.plain(spec.scene), q, base_dir=loaded.directory or "."
+        self.start_scene = build_scene(
+            self.robot, spec.scene, q, path=("scene",), base_dir=self.base_dir, locate=self.locate
         )
         self.solvers: dict[str, Any] = {}
         for name in spec.planners:
             self.named_solver(name, ())
+
+    @property
+    def base_dir(self) -> str:
+        """The directory relative paths (meshes) are resolved against: the task file's."""
+        return self.loaded.directory or "."
+
+    def locate(self, path: YamlPath, message: str) -> Diagnostic:
+        """An error at the node ``path`` of the task file, with its FILE:LINE:COL."""
+        return self.loaded.diagnostic(path, message)
 
     # -- planners -------------------------------------------------------------------
     def named_solver(self, name: str, trail: tuple[str, ...]) -> Any:
@@ -151,14 +161,21 @@ class Builder:
         if key == "propagate":
             return Direction(value)
         if key == "scene":
-            from taskc.scene.serialize import scene_from_dict
-
-            return scene_from_dict(self.robot, convert.plain(value))
+            where = (*node.origin, "scene")
+            return build_scene(
+                self.robot, value, None, path=where, base_dir=self.base_dir, locate=self.locate
+            )
         if key == "add":
-            from taskc.scene.serialize import object_from_dict
-
             return {
-                n: object_from_dict(self.start_scene, n, convert.plain(o)) for n, o in value.items()
+                n: placed_object(
+                    self.start_scene,
+                    n,
+                    o,
+                    path=(*node.origin, "add", n),
+                    base_dir=self.base_dir,
+                    locate=self.locate,
+                )
+                for n, o in value.items()
             }
         if key == "move":
             return {n: convert.frame_pose(p) for n, p in value.items()}

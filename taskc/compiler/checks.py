@@ -285,9 +285,13 @@ class Checker:
             self.modify_scene(path, spec)
 
     def scene(self, path: Path, scene: SceneSpec) -> None:
-        """The frames of a scene's object poses."""
+        """The frames of a scene's object poses, and that the objects can be placed."""
+        _, problems = scene.placement()
         for name, obj in scene.objects.items():
-            self.pose((*path, "objects", name, "pose"), obj.pose)
+            if name in problems:
+                self.err((*path, "objects", name, "pose", "frame"), problems[name])
+            else:
+                self.pose((*path, "objects", name, "pose"), obj.pose)
 
     def modify_scene(self, path: Path, spec: ModifySceneSpec) -> None:
         """Objects, links and groups a modify_scene stage names."""

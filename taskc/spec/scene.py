@@ -78,3 +78,41 @@ class SceneSpec(SpecModel):
     objects: dict[Name, SceneObject] = Field(
         default_factory=dict, description="Collision objects by name."
     )
+
+    def placement(self) -> tuple[list[str], dict[str, str]]:
+        """The order objects are placed in, and the objects that cannot be placed.
+
+        An object whose pose frame names another object (or its subframe) comes
+        after it. An object in its own frame, or in a chain of frames leading back
+        to itself, cannot be placed; neither can the objects placed on it.
+
+        Returns:
+            The placeable objects in placement order, and a message per object
+            that cannot be placed (only for the objects at fault).
+        """
+        parent = {name: obj.pose.frame.partition("/")[0] for name, obj in self.objects.items()}
+        problems: dict[str, str] = {}
+        for name, obj in self.objects.items():
+            chain = [name]
+            while parent.get(chain[-1]) in self.objects and parent[chain[-1]] not in chain:
+                chain.append(parent[chain[-1]])
+            if parent[name] == name:
+                problems[name] = (
+                    f"object '{name}' cannot be placed in its own frame; use world, a link or "
+                    "another object"
+                )
+            elif parent.get(chain[-1]) == name:
+                problems[name] = (
+                    f"frame '{obj.pose.frame}' of '{name}' leads back to it "
+                    f"({' → '.join([*chain, name])}); place one of them in the world or on a link"
+                )
+        order: list[str] = []
+        blocked = set(problems)
+        pending = [n for n in self.objects if n not in blocked]
+        while pending:
+            ready = [n for n in pending if parent[n] not in self.objects or parent[n] in order]
+            if not ready:  # every one left sits on a blocked object
+                break
+            order += ready
+            pending = [n for n in pending if n not in ready]
+        return order, problems
