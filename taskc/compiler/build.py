@@ -27,7 +27,7 @@ from taskc.core.stage import Stage
 from taskc.core.task import Task
 from taskc.errors import ConfigError, Diagnostic
 from taskc.spec import registry
-from taskc.spec.planners import PLANNER_KINDS
+from taskc.spec.planners import MultiPlanner
 from taskc.spec.properties import INHERITABLE
 from taskc.spec.source import YamlPath
 from taskc.spec.validate import LoadedTask
@@ -56,10 +56,6 @@ class CompiledTask:
     def stage_of(self, node: Node) -> Stage:
         """The stage built for ``node``."""
         return self.stages[id(node)]
-
-
-def _kind(data: dict[str, Any]) -> str:
-    return next(k for k in PLANNER_KINDS if k in data)
 
 
 class Builder:
@@ -91,27 +87,30 @@ class Builder:
     # -- planners -------------------------------------------------------------------
     def named_solver(self, name: str, trail: tuple[str, ...]) -> Any:
         """The shared solver of ``planners: NAME`` (built on first use, multi after its parts)."""
-        from taskc.solvers.factory import make_solver
-
         if name in self.solvers:
             return self.solvers[name]
-        data = convert.plain(self.loaded.spec.planners[name])
-        kind = _kind(data)
-        if kind == "multi":
-            for part in data["multi"]:
+        spec = self.loaded.spec.planners[name]
+        if isinstance(spec, MultiPlanner):
+            for part in spec.multi:
                 if part not in trail:
                     self.named_solver(part, (*trail, name))
-        self.solvers[name] = make_solver(kind, data, self.solvers)
+        self.solvers[name] = self.make_solver(spec, ("planners", name))
         return self.solvers[name]
 
-    def solver(self, ref: Any) -> Any:
-        """A stage's planner: a shared named one, or a new inline one."""
-        from taskc.solvers.factory import make_solver
-
+    def solver(self, ref: Any, path: YamlPath) -> Any:
+        """A stage's planner: a shared named one, or a new inline one (its spec at ``path``)."""
         if isinstance(ref, str):
             return self.named_solver(ref, ())
-        data = convert.plain(ref)
-        return make_solver(_kind(data), data, self.solvers)
+        return self.make_solver(ref, path)
+
+    def make_solver(self, spec: Any, path: YamlPath) -> Any:
+        """The solver of a planner spec; its errors are located at ``path``."""
+        from taskc.solvers.factory import solver_from_spec
+
+        try:
+            return solver_from_spec(spec, self.solvers)
+        except ConfigError as error:
+            raise ConfigError([self.locate(path, d.message) for d in error.diagnostics]) from None
 
     # -- values ---------------------------------------------------------------------
     def resolve(self, node: Node, value: Any) -> Any:
@@ -137,9 +136,9 @@ class Builder:
         """One stage key as its constructor takes it."""
         value = self.resolve(node, value)
         if key == "planner":
-            return self.solver(value)
+            return self.solver(value, (*node.origin, key))
         if key == "planners":
-            return {group: self.solver(ref) for group, ref in value.items()}
+            return {g: self.solver(r, (*node.origin, key, g)) for g, r in value.items()}
         if key == "cost":
             return convert.cost(value, self.robot)
         if key in ("ik_frame", "eef_frame"):
@@ -182,7 +181,7 @@ class Builder:
         if key == "waypoints":
             return [convert.se3(w) for w in value]
         if key == "sample":
-            return [convert.plain(s) for s in value]
+            return [convert.sampler(s) for s in value]
         if key == "monitor":
             try:
                 return resolve_monitor(self.root, node, value).path

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from typing import Any
 
 from taskc.core.cost import CostTerm
@@ -25,6 +24,7 @@ from taskc.spec.geometry import (
     Pose,
     Transform,
 )
+from taskc.spec.stages.generators import PoseSampler
 
 
 def se3(value: Transform) -> Any:
@@ -143,12 +143,8 @@ def cost(value: Any, robot: Any) -> CostTerm:
     raise TypeError(f"unknown cost term {value!r}")
 
 
-def plain(value: Any) -> Any:
-    """A spec model as plain data (YAML keys), recursively; other values unchanged."""
-    if hasattr(value, "model_dump"):
-        return value.model_dump(by_alias=True, exclude_none=True)
-    if isinstance(value, Mapping):
-        return {k: plain(v) for k, v in value.items()}
-    if isinstance(value, tuple | list):
-        return [plain(v) for v in value]
-    return value
+def sampler(value: PoseSampler) -> Any:
+    """A ``generate_random_pose`` sampler of its spec."""
+    from taskc.stages.generate_random_pose import PoseSampler as Sampler
+
+    return Sampler(value.dimension, value.width, value.distribution)

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from taskc.spec import registry
+from taskc.spec.planners import CartesianPlanner, JointInterpolationPlanner
 from taskc.spec.registry import Role
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode, StageSpec
@@ -181,7 +182,7 @@ class Expander:
         for key in ("eef", "object"):
             if getattr(spec, key) is not None:
                 node.properties[key] = getattr(spec, key)
-        planner: Any = spec.planner if spec.planner is not None else {"cartesian": {}}
+        planner: Any = spec.planner if spec.planner is not None else CartesianPlanner()
         if isinstance(spec, PickSpec):
             first, last = ("approach object", "approach_motion"), ("lift object", "lift_motion")
         else:
@@ -221,7 +222,7 @@ class Expander:
         ik.add(self.stage(spec.stage, using, inst))
         planner: Any = spec.planner
         if planner is None:
-            planner = {"joint_interpolation": {}}
+            planner = JointInterpolationPlanner()
         gripper = {"planner": planner, "group": EefGroup("group")}
         obj, eef = Inherited("object"), Inherited("eef")
         collisions = {"object": obj, "with": eef}

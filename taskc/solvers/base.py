@@ -34,6 +34,7 @@ from numpy.typing import NDArray
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.constraints import OrientationConstraint
+from taskc.spec.planners import PlannerCommon
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -134,8 +135,8 @@ class PlannerSettings:
     """Settings every solver has (MTC ``PlannerInterface``).
 
     Attributes:
-        timeout_s: The solver's own time limit (s); the effective limit of a
-            request is the smaller of this and the stage's. None: the stage's.
+        timeout_s: The solver's own time limit (s), or None; see
+            :meth:`effective_timeout` for how it combines with the stage's.
         max_velocity_scaling_factor: Factor in (0, 1] on the velocity limits.
         max_acceleration_scaling_factor: Factor in (0, 1] on the acceleration limits.
         max_link_step: Largest distance (m) any robot point moves between two
@@ -143,8 +144,10 @@ class PlannerSettings:
     """
 
     timeout_s: float | None = None
-    max_velocity_scaling_factor: float = 1.0
-    max_acceleration_scaling_factor: float = 1.0
+    max_velocity_scaling_factor: float = PlannerCommon.default("max_velocity_scaling_factor")
+    max_acceleration_scaling_factor: float = PlannerCommon.default(
+        "max_acceleration_scaling_factor"
+    )
     max_link_step: float = 0.01
 
     def __post_init__(self) -> None:
@@ -158,7 +161,24 @@ class PlannerSettings:
             raise ValueError(f"max_link_step must be positive, got {self.max_link_step}")
 
     def effective_timeout(self, stage_timeout_s: float | None) -> float:
-        """The request's time limit: the smaller of the stage's and the solver's."""
+        """The time limit of one planning request: the smaller of the stage's and the planner's.
+
+        This is the one place the rule is implemented and stated. A planner's
+        ``timeout`` caps every stage that uses it, and a stage's ``timeout`` caps
+        every planner it uses; an unset one (None) does not limit. It is MTC's
+        rule for the timeout: ``PipelinePlanner`` asks for ``allowed_planning_time =
+        min(stage timeout, planner timeout)`` and ``MultiPlanner`` plans with
+        ``min(timeout, own timeout)``. (MTC's general remark that planner
+        properties "take precedence over stage properties" concerns properties
+        only planners have, such as the scaling factors; for the one property both
+        have, neither may exceed its own limit.)
+
+        Args:
+            stage_timeout_s: The stage's time limit for this request (s), or None.
+
+        Returns:
+            The limit in s; ``math.inf`` when neither is set.
+        """
         limits = [t for t in (stage_timeout_s, self.timeout_s) if t is not None]
         return min(limits) if limits else math.inf
 

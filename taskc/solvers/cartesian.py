@@ -49,6 +49,7 @@ from taskc.solvers.finish import failure, finish_path, pair_markers
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.reach import reach_weights
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
+from taskc.spec.planners import CartesianParams, CartesianPrecision
 
 #: IK tolerances of each step (m, rad): far below the precision.
 IK_POSITION_TOLERANCE = 1e-5
@@ -72,12 +73,12 @@ class CartesianSettings(PlannerSettings):
         ik_frame: The frame moved for a joint-space goal (default: the group's tip link).
     """
 
-    step_size: float = 0.01
+    step_size: float = CartesianParams.default("step_size")
     rotation_step: float = 0.1
-    translational_precision: float = 0.001
-    rotational_precision: float = 0.01
-    max_resolution: float = 1e-5
-    min_fraction: float = 1.0
+    translational_precision: float = CartesianPrecision.default("translational")
+    rotational_precision: float = CartesianPrecision.default("rotational")
+    max_resolution: float = CartesianPrecision.default("max_resolution")
+    min_fraction: float = CartesianParams.default("min_fraction")
     ik_frame: str | None = None
 
     def __post_init__(self) -> None:

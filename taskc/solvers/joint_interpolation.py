@@ -33,6 +33,7 @@ from taskc.solvers.constraints import bind_constraints, constraint_problem, full
 from taskc.solvers.finish import failure, finish_path, pair_markers
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
+from taskc.spec.planners import JointInterpolationParams
 
 #: Joint distance (rad or m, any joint) below which start and goal coincide.
 SAME_STATE = 1e-6
@@ -51,7 +52,7 @@ class JointInterpolationSettings(PlannerSettings):
             the stages, not used in planning.
     """
 
-    max_step: float = 0.1
+    max_step: float = JointInterpolationParams.default("max_step")
     max_effort: float | None = None
 
     def __post_init__(self) -> None:

@@ -66,6 +66,7 @@ from taskc.solvers.path_constraint import PathConstraint
 from taskc.solvers.reach import reach_weights
 from taskc.solvers.shortcut import shortcut_path
 from taskc.solvers.state_checks import full_state, pairs_text, robot_of, state_problem
+from taskc.spec.planners import OMPL_DEFAULT, OmplPlanner
 
 ConstraintMethod = Literal["auto", "projection", "rejection"]
 Simplifier = Literal["taskc", "ompl"]
@@ -123,12 +124,12 @@ class OmplSettings(PlannerSettings):
             dense re-check uses the true scene.
     """
 
-    planner: str = "RRTConnect"
+    planner: str = OMPL_DEFAULT
     planner_params: Mapping[str, PlannerParam] = field(default_factory=dict)
     resolution: float = 0.002
-    simplify: bool = True
+    simplify: bool = OmplPlanner.default("simplify")
     simplify_timeout_s: float = 0.5
-    num_planning_attempts: int = 1
+    num_planning_attempts: int = OmplPlanner.default("num_planning_attempts")
     max_goal_states: int = 4
     ik_attempts: int = 40
     ik_timeout_s: float = 0.5

@@ -18,7 +18,7 @@ from pydantic import (
     StringConstraints,
     Tag,
 )
-from pydantic_core import PydanticCustomError
+from pydantic_core import PydanticCustomError, PydanticUndefined
 
 T = TypeVar("T")
 
@@ -27,6 +27,23 @@ class SpecModel(BaseModel):
     """Base of every schema model: strict keys, immutable, documented."""
 
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+    @classmethod
+    def default(cls, key: str) -> Any:
+        """The default of one key, the one place it is written (engines read it from here).
+
+        Args:
+            key: A field name of this model.
+
+        Raises:
+            KeyError: The key has no default (it is required) or does not exist.
+        """
+        field = cls.model_fields[key]
+        if field.default_factory is not None:
+            return field.default_factory()  # type: ignore[call-arg]
+        if field.default is PydanticUndefined:
+            raise KeyError(f"{cls.__name__}.{key} is required, it has no default")
+        return field.default
 
 
 # -- errors ------------------------------------------------------------------------

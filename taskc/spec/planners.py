@@ -27,10 +27,12 @@ OMPL_DEFAULT = "RRTConnect"
 
 
 class PlannerCommon(SpecModel):
-    """Properties of every planner (MTC ``PlannerInterface``); they take precedence over stages'."""
+    """Properties of every planner (MTC ``PlannerInterface``)."""
 
     timeout: Positive | None = Field(
-        default=None, description="Planning time limit in s (default: the stage's timeout)."
+        default=None,
+        description="Planning time limit in s per request; the stage's timeout, if smaller, "
+        "wins (default: only the stage's applies).",
     )
     max_velocity_scaling_factor: Fraction = Field(
         default=1.0, description="Scales the robot's velocity limits, in (0, 1]."

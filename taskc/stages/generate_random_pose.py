@@ -15,6 +15,7 @@ from taskc.core.properties import PropertyError
 from taskc.core.solution import Solution
 from taskc.core.stage import Stage
 from taskc.spec.stages.generators import GenerateRandomPoseSpec
+from taskc.spec.stages.generators import PoseSampler as SamplerSpec
 from taskc.stages._gen_common import as_frame_pose
 from taskc.stages._gen_pose import PoseGenerator
 from taskc.stages.frames import FramePose
@@ -23,6 +24,9 @@ __all__ = ["GenerateRandomPose", "PoseSampler"]
 
 Dimension = Literal["x", "y", "z", "roll", "pitch", "yaw"]
 _AXES: dict[str, int] = {"x": 0, "y": 1, "z": 2, "roll": 0, "pitch": 1, "yaw": 2}
+
+
+_DISTRIBUTION: Literal["uniform", "normal"] = SamplerSpec.default("distribution")
 
 
 @dataclass(frozen=True)
@@ -38,7 +42,7 @@ class PoseSampler:
 
     dimension: Dimension
     width: float
-    distribution: Literal["uniform", "normal"] = "uniform"
+    distribution: Literal["uniform", "normal"] = _DISTRIBUTION
 
     def __post_init__(self) -> None:
         if self.dimension not in _AXES:
@@ -126,7 +130,7 @@ class GenerateRandomPose(PoseGenerator):
         self,
         dimension: Dimension,
         width: float,
-        distribution: Literal["uniform", "normal"] = "uniform",
+        distribution: Literal["uniform", "normal"] = _DISTRIBUTION,
     ) -> None:
         """Add a sampler (MTC ``sampleDimension``)."""
         self.samplers.append(PoseSampler(dimension, width, distribution))

@@ -38,7 +38,10 @@ def test_unknown_names_have_the_closest_match():
         ConfigError, match=r"unknown planner kind 'cartesain' \(did you mean 'cartesian'\?\)"
     ):
         make_solver("cartesain", {})
-    with pytest.raises(ConfigError, match=r"did you mean 'step_size'\?"):
+    with pytest.raises(
+        ConfigError,
+        match=r"cartesian planner: stepsize: unknown key 'stepsize' \(did you mean 'step_size'\?\)",
+    ):
         make_solver("cartesian", {"stepsize": 0.01})
     with pytest.raises(ConfigError) as info:
         make_solver("ompl", {"ompl": "RRTconect"})
@@ -49,9 +52,15 @@ def test_unknown_names_have_the_closest_match():
 
 
 def test_invalid_values_are_config_errors():
-    with pytest.raises(ConfigError, match=r"max_velocity_scaling_factor must be in \(0, 1\]"):
+    with pytest.raises(
+        ConfigError,
+        match="joint_interpolation planner: max_velocity_scaling_factor: must be at most 1, "
+        r"got 1\.5",
+    ):
         make_solver("joint_interpolation", {"max_velocity_scaling_factor": 1.5})
-    with pytest.raises(ConfigError, match="max_step must be positive"):
+    with pytest.raises(
+        ConfigError, match="joint_interpolation planner: max_step: must be greater than 0, got 0"
+    ):
         make_solver("joint_interpolation", {"max_step": 0})
     with pytest.raises(ConfigError, match="'max_cartesian_speed' is not supported yet"):
         make_solver("cartesian", {"max_cartesian_speed": 0.5})
@@ -88,3 +97,43 @@ def test_every_planner_spec_of_the_task_language_builds_a_solver():
         assert solver.kind == kind
     assert make_solver("ompl", specs["ompl"].model_dump()).settings.planner == "RRTstar"
     assert make_solver("cartesian", specs["cartesian"].model_dump()).settings.min_fraction == 0.5
+
+
+def test_a_request_gets_the_smaller_of_the_stage_and_planner_timeouts():
+    capped = make_solver("ompl", {"ompl": "RRTConnect", "timeout": 2.0}).settings
+    assert capped.effective_timeout(5.0) == 2.0  # the planner caps a longer stage timeout
+    assert capped.effective_timeout(0.5) == 0.5  # the stage caps a longer planner timeout
+    assert capped.effective_timeout(None) == 2.0
+    unset = make_solver("joint_interpolation").settings
+    assert unset.effective_timeout(1.5) == 1.5
+    assert unset.effective_timeout(None) == float("inf")
+
+
+def test_solver_settings_default_to_the_spec_defaults():
+    """The spec models are the one schema: a planner written with no keys gets their defaults."""
+    from taskc.solvers.cartesian import CartesianSettings
+    from taskc.solvers.joint_interpolation import JointInterpolationSettings
+    from taskc.solvers.sampling import OmplSettings
+    from taskc.spec.planners import CartesianPlanner, JointInterpolationPlanner, OmplPlanner
+
+    assert make_solver("ompl").settings == OmplSettings()
+    assert make_solver("cartesian").settings == CartesianSettings()
+    assert make_solver("joint_interpolation").settings == JointInterpolationSettings()
+    ompl, cartesian = OmplPlanner(ompl="RRTConnect"), CartesianPlanner().cartesian
+    interpolation = JointInterpolationPlanner().joint_interpolation
+    assert (OmplSettings().simplify, OmplSettings().num_planning_attempts) == (
+        ompl.simplify,
+        ompl.num_planning_attempts,
+    )
+    assert (CartesianSettings().step_size, CartesianSettings().min_fraction) == (
+        cartesian.step_size,
+        cartesian.min_fraction,
+    )
+    assert CartesianSettings().translational_precision == cartesian.precision.translational
+    assert JointInterpolationSettings().max_step == interpolation.max_step
+    assert OmplSettings().max_velocity_scaling_factor == ompl.max_velocity_scaling_factor
+
+
+def test_keys_a_task_file_may_not_write_are_refused_here_too():
+    with pytest.raises(ConfigError, match="ompl planner: resolution: unknown key 'resolution'"):
+        make_solver("ompl", {"ompl": "RRTConnect", "resolution": 0.01})

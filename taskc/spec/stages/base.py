@@ -7,7 +7,6 @@ from typing import TYPE_CHECKING, Annotated, Any, ClassVar, Literal, TypeAlias
 
 from annotated_types import Len
 from pydantic import Field, PrivateAttr
-from pydantic_core import PydanticUndefined
 
 from taskc.spec.costs import CostTerm
 from taskc.spec.fields import Bool, Name, Names, Positive, SpecModel
@@ -87,12 +86,7 @@ class StageNode(SpecModel):
         """
         if key in cls.INHERITED_DEFAULTS:
             return cls.INHERITED_DEFAULTS[key]
-        field = cls.model_fields[key]
-        if field.default_factory is not None:
-            return field.default_factory()  # type: ignore[call-arg]
-        if field.default is PydanticUndefined:
-            raise KeyError(f"{cls.__name__}.{key} is required, it has no default")
-        return field.default
+        return super().default(key)
 
     _yaml_path: YamlPath = PrivateAttr(default=())
 
