@@ -179,7 +179,7 @@ class Expander:
         """MTC Pick ``[approach, <grasp>, lift]`` / Place ``[place, <ungrasp>, retract]``."""
         here = spec.yaml_path
         node = Node("serial", spec.name, here, instance=inst, template=spec.TYPE)
-        for key in ("eef", "object"):
+        for key in sorted(registry.get(spec.TYPE).reads):
             if getattr(spec, key) is not None:
                 node.properties[key] = getattr(spec, key)
         planner: Any = spec.planner if spec.planner is not None else CartesianPlanner()
