@@ -203,7 +203,7 @@ class Builder:
             from taskc.stages.merge_motions import merge_motions
 
             kwargs.setdefault("merge", merge_motions)
-        cls = registry.get(node.template or node.type).engine()
+        cls = self.engine(node)
         children = [self.build(child) for child in node.children]
         if node.role == "wrapper":
             stage = cls(node.name, children[0], **kwargs)
@@ -215,6 +215,22 @@ class Builder:
         if isinstance(stage, ContainerBase):
             self.container_properties(node, stage)
         return stage
+
+    def engine(self, node: Node) -> Any:
+        """The engine class of a node (its template's for a template's container).
+
+        Raises:
+            ConfigError: A plugin's ``ENGINE`` path does not import, at the stage's line.
+        """
+        entry = registry.get(node.template or node.type)
+        try:
+            return entry.engine()
+        except (ImportError, AttributeError) as exc:
+            message = (
+                f"stage type '{entry.yaml_type}': its engine class '{entry.implementation}' "
+                f"cannot be imported ({exc})"
+            )
+            raise ConfigError([self.locate(node.origin, message)]) from None
 
     def container_properties(self, node: Node, stage: ContainerBase) -> None:
         """Pass the inheritable properties down; set the ones this node defines."""

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from pydantic import Field
 from pydantic_core import PydanticUndefined
 
 from taskc.compiler.build import compile_task
@@ -98,3 +99,32 @@ def test_the_engine_applies_the_spec_defaults(yaml_type: str) -> None:
         or (f.default is not None and f.default is not PydanticUndefined)
     }
     assert with_defaults <= set(checked) | {"pruning", "forward_properties"}, yaml_type
+
+
+def test_a_plugin_engine_path_that_does_not_import_is_a_located_error(tmp_path: Path) -> None:
+    from typing import ClassVar
+
+    from taskc.errors import ConfigError
+    from taskc.spec.stages.scene_ops import NoOpSpec
+
+    class TypoSpec(NoOpSpec):
+        """A plugin stage whose ENGINE has a typo."""
+
+        TYPE: ClassVar[str] = "typo_stage"
+        ENGINE: ClassVar[str | None] = "taskc.stages.nop:NoOp"
+        name: str = Field(alias="typo_stage")
+
+    registry.register(TypoSpec)
+    try:
+        path = tmp_path / "typo.yaml"
+        path.write_text(
+            "task: typo\nrobot: panda\nstages:\n  - current_state: start\n  - typo_stage: odd\n"
+        )
+        with pytest.raises(ConfigError) as info:
+            compile_task(load_task(path))
+    finally:
+        registry.unregister("typo_stage")
+    assert [str(d) for d in info.value.diagnostics] == [
+        f"{path}:5:5: error: stages[1]: stage type 'typo_stage': its engine class "
+        "'taskc.stages.nop:NoOp' cannot be imported (No module named 'taskc.stages.nop')"
+    ]
