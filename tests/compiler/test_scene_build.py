@@ -93,3 +93,40 @@ def test_a_missing_mesh_found_by_the_compiler_has_its_line(tmp_path: Path) -> No
     )
     assert plan.returncode != 0
     assert f"{path}:6:25: error: scene.objects.part.mesh.file: mesh file" in plan.stderr
+
+
+def test_the_task_path_never_loads_the_solution_file_scene_reader() -> None:
+    """The scene is validated once, by the schema: compiling builds it from the spec models."""
+    code = (
+        "import sys, glob\n"
+        "from taskc.compiler.build import compile_task\n"
+        "from taskc.spec import load_task\n"
+        "for path in sorted(glob.glob('tasks/*.yaml')):\n"
+        "    compile_task(load_task(path))\n"
+        "print('taskc.scene.serialize' in sys.modules)\n"
+    )
+    root = Path(__file__).parents[2]
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=root
+    )
+    assert result.stdout.strip() == "False"
+
+
+def test_the_start_scene_is_the_one_the_yaml_describes() -> None:
+    """Built from the spec, the scene equals what the plain-data reader makes of the YAML."""
+    import numpy as np
+
+    from taskc.scene.serialize import scene_from_dict
+
+    root = Path(__file__).parents[2]
+    for path in sorted((root / "tasks").glob("*.yaml")):
+        loaded = load_task(path)
+        compiled = compile_task(loaded)
+        scene = compiled.start_scene
+        plain = loaded.spec.scene.model_dump(by_alias=True, exclude_none=True)
+        again = scene_from_dict(compiled.robot, plain, scene.q, base_dir=loaded.directory)
+        assert sorted(scene.objects) == sorted(again.objects), path.name
+        for name, obj in scene.objects.items():
+            other = again.objects[name]
+            assert obj.shape == other.shape, name
+            assert np.allclose(obj.pose.homogeneous, other.pose.homogeneous, atol=1e-9), name
