@@ -121,7 +121,7 @@ class ComputeIK(Wrapper):
         group: The group solved for (default: the eef's parent group; inherited).
         ik_frame: The frame placed at the target (IKFrame or link name; inherited
             from the parent or the state).
-        max_ik_solutions: Solutions per target (default 1; inherited).
+        max_ik_solutions: Solutions per target (inherited; default: the spec's).
         min_solution_distance: Smallest joint distance between kept solutions (rad,
             sum of absolute differences).
         ignore_collisions: Accept colliding solutions and skip the eef pre-check.
@@ -141,12 +141,12 @@ class ComputeIK(Wrapper):
         eef (str): parent, then interface.
         group (str): parent.
         ik_frame (IKFrame | str): parent, then interface.
-        max_ik_solutions (int, 1): parent.
-        min_solution_distance (float, 0.1), ignore_collisions (bool, False),
+        max_ik_solutions (int): parent.
+        min_solution_distance (float), ignore_collisions (bool),
         default_pose (any), constraints (tuple, ()).
         target_pose (FramePose): interface.
-        max_ik_attempts (int, 64).
-        timeout (float, 1.0): safety net only.
+        max_ik_attempts (int).
+        timeout (float): safety net only.
     """
 
     def __init__(

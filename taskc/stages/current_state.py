@@ -28,8 +28,8 @@ class CurrentState(SceneGenerator):
         **kwargs: Passed on to ``Stage`` (``cost_term``, ``forward_properties``).
 
     Properties:
-        timeout (float, 3.0): Time to acquire the current scene (unused here).
-        ignore_collisions (bool, False): Spawn the state even if it collides.
+        timeout (float): Time to acquire the current scene (unused here).
+        ignore_collisions (bool): Spawn the state even if it collides.
     """
 
     collision_prefix = "start state in collision"

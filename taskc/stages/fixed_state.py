@@ -32,7 +32,7 @@ class FixedState(SceneGenerator):
         **kwargs: Passed on to ``Stage``.
 
     Properties:
-        ignore_collisions (bool, False): Spawn the state even if it collides.
+        ignore_collisions (bool): Spawn the state even if it collides.
     """
 
     def __init__(

@@ -70,7 +70,7 @@ class GenerateGraspPose(PoseGenerator):
     Properties:
         eef (str): The end effector.
         object (str): The object frame.
-        angle_delta (float, 0.1): rad between candidates.
+        angle_delta (float): rad between candidates.
         rotation_axis (tuple, (0, 0, 1)): Axis in the object frame.
         pregrasp (any): End effector state before grasping.
         grasp (any): End effector state when grasping.

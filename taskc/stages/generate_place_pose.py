@@ -81,7 +81,7 @@ class GeneratePlacePose(PoseGenerator):
     Properties:
         object (str): The attached object.
         pose (FramePose): The nominal place pose of the object frame.
-        allow_z_flip (bool, False): Also try the object upside down.
+        allow_z_flip (bool): Also try the object upside down.
     """
 
     marker_name = "place frame"

@@ -97,8 +97,8 @@ class GenerateRandomPose(PoseGenerator):
 
     Properties:
         pose (FramePose): The seed pose.
-        max_solutions (int, 20): Poses per monitored solution.
-        timeout (float, 1.0): Safety-net sampling time in s.
+        max_solutions (int): Poses per monitored solution.
+        timeout (float): Safety-net sampling time in s.
     """
 
     def __init__(

@@ -124,7 +124,7 @@ class PredicateFilter(Wrapper):
     Properties:
         predicate (any): required.
         object (str): parent.
-        ignore_filter (bool, False).
+        ignore_filter (bool).
     """
 
     def __init__(
