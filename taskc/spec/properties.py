@@ -30,7 +30,7 @@ class PropertiesSpec(SpecModel):
         default=None, description="The end effector's state when grasping, e.g. close."
     )
     max_ik_solutions: PositiveInt | None = Field(
-        default=None, description="Most IK solutions per target pose (MTC default 1)."
+        default=None, description="Most IK solutions per target pose (default: compute_ik's)."
     )
     path_constraints: PathConstraints | None = Field(
         default=None, description="Constraints held along motions, e.g. keep an object upright."
