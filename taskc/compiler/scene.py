@@ -3,9 +3,11 @@
 The schema has validated the scene already (shapes, numbers, quaternions), so this
 only builds: shapes and poses from the spec models, world objects placed in the
 order their frames need (an object may sit on another one), and frames resolved
-at the scene's joint state. What only the robot can tell (a frame that depends on
-itself, an object in collision with nothing to resolve it) is reported as a
-:class:`~taskc.errors.Diagnostic` at the ``FILE:LINE:COL`` of the offending node.
+at the scene's joint state. What the schema cannot see (a missing mesh file, a
+frame unknown to the robot, objects whose frames lead back to themselves) is
+reported as a :class:`~taskc.errors.Diagnostic` at the ``FILE:LINE:COL`` of the
+offending node; ``taskc validate`` reports the frame cycles too
+(:meth:`~taskc.spec.scene.SceneSpec.placement`).
 """
 
 from __future__ import annotations
