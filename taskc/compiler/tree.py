@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from taskc.spec import registry
+from taskc.spec.planners import CartesianPlanner, JointInterpolationPlanner
 from taskc.spec.registry import Role
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode, StageSpec
@@ -178,10 +179,10 @@ class Expander:
         """MTC Pick ``[approach, <grasp>, lift]`` / Place ``[place, <ungrasp>, retract]``."""
         here = spec.yaml_path
         node = Node("serial", spec.name, here, instance=inst, template=spec.TYPE)
-        for key in ("eef", "object"):
+        for key in sorted(registry.get(spec.TYPE).reads):
             if getattr(spec, key) is not None:
                 node.properties[key] = getattr(spec, key)
-        planner: Any = spec.planner if spec.planner is not None else {"cartesian": {}}
+        planner: Any = spec.planner if spec.planner is not None else CartesianPlanner()
         if isinstance(spec, PickSpec):
             first, last = ("approach object", "approach_motion"), ("lift object", "lift_motion")
         else:
@@ -214,14 +215,14 @@ class Expander:
         """MTC SimpleGrasp (IK, allow, close, attach) / SimpleUnGrasp (IK, detach, open, forbid)."""
         here = spec.yaml_path
         node = Node("serial", spec.name, here, instance=inst, template=spec.TYPE)
-        for key in ("eef", "object", "ik_frame", "max_ik_solutions"):
+        for key in sorted(registry.get(spec.TYPE).reads):
             if getattr(spec, key) is not None:
                 node.properties[key] = getattr(spec, key)
         ik = self._synth("compute_ik", "compute ik", here, inst, timeout=spec.timeout)
         ik.add(self.stage(spec.stage, using, inst))
         planner: Any = spec.planner
         if planner is None:
-            planner = {"joint_interpolation": {}}
+            planner = JointInterpolationPlanner()
         gripper = {"planner": planner, "group": EefGroup("group")}
         obj, eef = Inherited("object"), Inherited("eef")
         collisions = {"object": obj, "with": eef}

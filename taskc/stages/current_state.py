@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from taskc.scene import PlanningScene
+from taskc.spec.stages.states import CurrentStateSpec
 from taskc.stages._gen_state import SceneGenerator
 
 __all__ = ["CurrentState"]
@@ -27,8 +28,8 @@ class CurrentState(SceneGenerator):
         **kwargs: Passed on to ``Stage`` (``cost_term``, ``forward_properties``).
 
     Properties:
-        timeout (float, 3.0): Time to acquire the current scene (unused here).
-        ignore_collisions (bool, False): Spawn the state even if it collides.
+        timeout (float): Time to acquire the current scene (unused here).
+        ignore_collisions (bool): Spawn the state even if it collides.
     """
 
     collision_prefix = "start state in collision"
@@ -39,7 +40,7 @@ class CurrentState(SceneGenerator):
         scene: PlanningScene | None = None,
         *,
         ignore_collisions: bool = False,
-        timeout: float | None = 3.0,
+        timeout: float | None = CurrentStateSpec.default("timeout"),
         **kwargs: Any,
     ) -> None:
         super().__init__(
