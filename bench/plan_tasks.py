@@ -12,7 +12,8 @@ Cases (the paper's and MTC's figures beside them in docs/performance.md):
 
 * ``pick_place`` first solution (``-n 1``) and 10 solutions (``-n 10``);
 * ``bimanual_pick`` exhaustive search (``-n 0``);
-* ``pour`` first solution (``-n 1``).
+* ``pour`` first solution (``-n 1``);
+* ``constrained`` (MTC's ``constrained.py`` demo) first solution (``-n 1``).
 
 Run: ``python bench/plan_tasks.py`` (about 5 minutes on 2 cores); ``--seeds 3``
 for a quick look, ``--case pour`` for one case, ``--json FILE`` to keep the raw
@@ -77,6 +78,13 @@ CASES = (
         1,
         5.0,
         "pouring: 15.6 s on average (paper)",
+    ),
+    Case(
+        "constrained, first solution",
+        "tasks/constrained.yaml",
+        1,
+        5.0,
+        "MTC's constrained.py demo: 5 s OMPL limit",
     ),
 )
 

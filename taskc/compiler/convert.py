@@ -81,24 +81,27 @@ def motion(value: Direction) -> Any:
 
 
 def orientation(value: OrientationConstraint) -> Any:
-    """The solver's axis constraint for an MTC-style orientation constraint.
+    """The solver's MoveIt-exact orientation constraint for an orientation constraint spec.
 
-    MTC's tolerances about x, y and z become one cone about the link's z axis
-    (the "keep upright" case): its width is the larger of the x and y tolerances
-    and its axis the target orientation's z axis; without a target, the link's z
-    axis as it is at the start of the motion (the documented default).
+    The target orientation is ``rpy``/``quat`` in ``frame`` (the world unless
+    ``frame`` names another fixed frame; resolved when the task is compiled,
+    world frames only), or, without one, the link's orientation at the start of
+    the motion. Tolerances and parameterization pass through unchanged.
     """
-    import numpy as np
+    from taskc.solvers.constraints import OrientationTolerances
 
-    from taskc.solvers.constraints import OrientationConstraint as Cone
-
-    direction: tuple[float, float, float] | None = None
+    rotation = None
     if value.rpy is not None or value.quat is not None:
-        rotation = se3(Transform(rpy=value.rpy, quat=value.quat)).rotation
-        x, y, z = (float(v) for v in rotation @ np.array([0.0, 0.0, 1.0]))
-        direction = (x, y, z)
-    tolerance = min(max(value.tolerance[0], value.tolerance[1]), float(np.pi) - 1e-3)
-    return Cone(value.link, (0.0, 0.0, 1.0), direction, max(tolerance, 1e-6))
+        matrix = se3(Transform(rpy=value.rpy, quat=value.quat)).rotation
+        rotation = tuple(tuple(float(v) for v in row) for row in matrix)
+    x, y, z = (float(v) for v in value.tolerance)
+    return OrientationTolerances(
+        value.link,
+        rotation,
+        (x, y, z),
+        "xyz_euler_angles" if value.parameterization.startswith("xyz") else "rotation_vector",
+        float(value.weight),
+    )
 
 
 def constraints(value: PathConstraints | None) -> tuple[Any, ...]:

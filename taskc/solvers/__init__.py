@@ -18,7 +18,7 @@ if TYPE_CHECKING:
         expand_positions,
     )
     from taskc.solvers.cartesian import CartesianSettings, CartesianSolver
-    from taskc.solvers.constraints import OrientationConstraint
+    from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
     from taskc.solvers.dense_check import DenseCheck, check_states, check_trajectory
     from taskc.solvers.factory import SOLVER_KINDS, make_solver
     from taskc.solvers.joint_interpolation import (
@@ -42,6 +42,7 @@ _WHERE = {
     "JointInterpolationSettings": "taskc.solvers.joint_interpolation",
     "MultiSolver": "taskc.solvers.multi",
     "OrientationConstraint": "taskc.solvers.constraints",
+    "OrientationTolerances": "taskc.solvers.constraints",
     "make_solver": "taskc.solvers.factory",
     "SOLVER_KINDS": "taskc.solvers.factory",
     "DenseCheck": "taskc.solvers.dense_check",
@@ -60,6 +61,7 @@ __all__ = [
     "OmplSettings",
     "OmplSolver",
     "OrientationConstraint",
+    "OrientationTolerances",
     "PlannerSettings",
     "Solver",
     "SolverMarker",

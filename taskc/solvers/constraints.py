@@ -1,14 +1,21 @@
 """Path constraints on a frame's orientation, e.g. "keep the bottle upright".
 
-An :class:`OrientationConstraint` keeps an axis of a frame (a robot link, a tool
-frame, or an attached object, which moves with its link) within ``tolerance``
-radians of a world direction: the bottle's z axis within 0.1 rad of world z.
-MoveIt expresses the same with an ``OrientationConstraint`` and its axis
-tolerances; a cone about one axis is what "upright" means and what sampling
-planners can keep.
+Two kinds, for a frame that is a robot link, a tool frame, or an attached object
+(which moves with its link):
+
+* :class:`OrientationTolerances` is MoveIt's ``OrientationConstraint`` exactly:
+  the rotation from the desired to the current orientation, as XYZ Euler angles
+  or as a rotation vector (:mod:`taskc.solvers.orientation_error`), each
+  component within its own tolerance. Task files' ``path_constraints`` become these.
+* :class:`OrientationConstraint` keeps one axis of the frame within a cone about
+  a world direction (the bottle's z axis within 0.1 rad of world z), for Python
+  users who mean exactly that.
 
 :func:`bind_constraints` resolves the frame in a scene once, so that the check
-in the planner's inner loop is one forward-kinematics call.
+in the planner's inner loop is one forward-kinematics call. Bound constraints
+share one interface: ``satisfied``, ``problem``, ``tightest`` and, for OMPL's
+projection (:mod:`taskc.solvers.cone_residual`), a dead-zone residual that is
+zero wherever the constraint holds (``codim``, ``dead_zone``, ``dead_zone_jacobian``).
 """
 
 from __future__ import annotations
@@ -23,9 +30,19 @@ from numpy.typing import NDArray
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.solvers.frames import resolve_frame
+from taskc.solvers.orientation_error import (
+    Parameterization,
+    orientation_error,
+    signed_error,
+    within,
+)
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
+
+#: The dead zone used for projection is this fraction of the tolerance (or of its
+#: sine, for a cone), so that projected states satisfy the constraint strictly.
+SHRINK = 0.98
 
 
 @dataclass(frozen=True)
@@ -134,39 +151,215 @@ class BoundConstraint:
         )
         return np.asarray(self.basis @ (-skew @ J))
 
+    @property
+    def tightest(self) -> float:
+        """The smallest tolerance (rad)."""
+        return self.spec.tolerance
+
+    @property
+    def codim(self) -> int:
+        """Rows of the dead-zone residual."""
+        return 2
+
+    def problem(self, q_group: FloatArray) -> str:
+        """Why ``q_group`` violates the cone, or ""."""
+        if self.satisfied(q_group):
+            return ""
+        return (
+            f"violates the path constraint on '{self.spec.frame}': its axis is "
+            f"{self.angle(q_group):.3g} rad from the direction (tolerance {self.spec.tolerance:g})"
+        )
+
+    def dead_zone(self, q_group: FloatArray) -> FloatArray:
+        """``v (1 - s/|v|)`` outside the (shrunk) cone, 0 inside; ``v`` = :meth:`residual`."""
+        s = SHRINK * float(np.sin(self.spec.tolerance))
+        v = self.residual(q_group)
+        norm = float(np.linalg.norm(v))
+        return np.asarray(v * (1.0 - s / norm)) if norm > s else np.zeros(2)
+
+    def dead_zone_jacobian(self, q_group: FloatArray) -> FloatArray:
+        """Jacobian of :meth:`dead_zone`, ``(2, dof)``."""
+        s = SHRINK * float(np.sin(self.spec.tolerance))
+        v = self.residual(q_group)
+        norm = float(np.linalg.norm(v))
+        if norm <= s:
+            return np.zeros((2, len(q_group)))
+        dr_dv = (1.0 - s / norm) * np.eye(2) + s * np.outer(v, v) / norm**3
+        return np.asarray(dr_dv @ self.jacobian(q_group))
+
+
+@dataclass(frozen=True)
+class OrientationTolerances:
+    """MoveIt's ``OrientationConstraint``: per-axis tolerances on the orientation error.
+
+    Attributes:
+        frame: A robot link or tool frame, or an attached object or its subframe.
+        rotation: The desired orientation of ``frame`` as a 3×3 rotation matrix
+            (row-major nested tuples) in the world frame, or None: the frame's
+            orientation at the state the constraint is bound at (the start of
+            the motion).
+        tolerances: ``absolute_x/y/z_axis_tolerance`` (rad, >= 0); a value of
+            π or more leaves that component free.
+        parameterization: ``"xyz_euler_angles"`` (MoveIt's default) or
+            ``"rotation_vector"`` (:mod:`taskc.solvers.orientation_error`).
+        weight: MoveIt's relative importance of the constraint; MoveIt's
+            ``decide`` (and so taskc's check) does not use it, it is recorded.
+    """
+
+    frame: str
+    rotation: tuple[tuple[float, ...], ...] | None = None
+    tolerances: tuple[float, float, float] = (0.1, 0.1, 0.1)
+    parameterization: Parameterization = "xyz_euler_angles"
+    weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        tol = np.asarray(self.tolerances, dtype=float)
+        if tol.shape != (3,) or not np.all(np.isfinite(tol)) or np.any(tol < 0):
+            raise ValueError("orientation tolerances must be three non-negative angles (rad)")
+        object.__setattr__(self, "tolerances", tuple(float(v) for v in tol))
+        if self.parameterization not in ("xyz_euler_angles", "rotation_vector"):
+            raise ValueError(
+                "parameterization must be 'xyz_euler_angles' or 'rotation_vector', got "
+                f"{self.parameterization!r}"
+            )
+        if self.rotation is not None:
+            matrix = np.asarray(self.rotation, dtype=float)
+            if matrix.shape != (3, 3) or not np.allclose(matrix @ matrix.T, np.eye(3), atol=1e-6):
+                raise ValueError("the desired orientation must be a 3x3 rotation matrix")
+            object.__setattr__(self, "rotation", tuple(tuple(float(v) for v in r) for r in matrix))
+        if not self.weight >= 0:
+            raise ValueError(f"constraint weight must be >= 0, got {self.weight}")
+
+
+class BoundTolerances:
+    """An :class:`OrientationTolerances` resolved in a scene, evaluated on group states."""
+
+    def __init__(
+        self, spec: OrientationTolerances, scene: PlanningScene, joint_indices: IntArray
+    ) -> None:
+        robot = scene.robot
+        assert isinstance(robot, RobotModel)
+        self.spec = spec
+        self.link, offset = resolve_frame(scene, spec.frame)
+        self._offset_rotation = np.array(offset.rotation)
+        self._model = robot.model
+        self._data = robot.model.createData()
+        self._fid = robot.frame_id(self.link)
+        self._q = np.array(scene.q, dtype=float)
+        self._cols = np.asarray(joint_indices)
+        self.tolerances = np.asarray(spec.tolerances)
+        if spec.rotation is None:
+            desired = self.rotation(self._q[self._cols])
+        else:
+            desired = np.asarray(spec.rotation, dtype=float)
+        self._desired_inverse = np.ascontiguousarray(desired.T)
+        self._bounded = np.flatnonzero(self.tolerances < np.pi)
+        self._zone = SHRINK * self.tolerances[self._bounded]
+
+    def rotation(self, q_group: FloatArray) -> FloatArray:
+        """The frame's world orientation at ``q_group``."""
+        q = self._q
+        q[self._cols] = q_group
+        pin.forwardKinematics(self._model, self._data, q)
+        pose = pin.updateFramePlacement(self._model, self._data, self._fid)
+        return np.asarray(pose.rotation @ self._offset_rotation)
+
+    def error(self, q_group: FloatArray) -> FloatArray:
+        """MoveIt's absolute per-axis error (rad) at ``q_group``."""
+        return orientation_error(
+            self._desired_inverse @ self.rotation(q_group),
+            self.spec.parameterization,
+            self.spec.tolerances[2],
+        )
+
+    def satisfied(self, q_group: FloatArray) -> bool:
+        """Whether every error component is within its tolerance (MoveIt's ``decide``)."""
+        return within(self.error(q_group), self.tolerances)
+
+    @property
+    def tightest(self) -> float:
+        """The smallest tolerance (rad)."""
+        return float(self.tolerances.min())
+
+    @property
+    def codim(self) -> int:
+        """Rows of the dead-zone residual: one per bounded axis (tolerance below π)."""
+        return len(self._bounded)
+
+    def problem(self, q_group: FloatArray) -> str:
+        """Why ``q_group`` violates the constraint (axis, error, tolerance), or ""."""
+        error = self.error(q_group)
+        if within(error, self.tolerances):
+            return ""
+        axis = int(np.argmax(error - self.tolerances))
+        name = "xyz"[axis]
+        return (
+            f"violates the path constraint on '{self.spec.frame}': its orientation error about "
+            f"{name} is {error[axis]:.3g} rad ({self.spec.parameterization}, tolerance "
+            f"{self.tolerances[axis]:g})"
+        )
+
+    def dead_zone(self, q_group: FloatArray) -> FloatArray:
+        """Per bounded axis, how far the signed error is beyond the (shrunk) tolerance."""
+        e, _ = signed_error(
+            self._desired_inverse @ self.rotation(q_group), self.spec.parameterization
+        )
+        e = e[self._bounded]
+        return np.asarray(np.sign(e) * np.maximum(np.abs(e) - self._zone, 0.0))
+
+    def dead_zone_jacobian(self, q_group: FloatArray) -> FloatArray:
+        """Jacobian of :meth:`dead_zone` with respect to the group's joints."""
+        q = self._q
+        q[self._cols] = q_group
+        J = pin.computeFrameJacobian(
+            self._model, self._data, q, self._fid, pin.ReferenceFrame.LOCAL
+        )[3:, self._cols]
+        pose = pin.updateFramePlacement(self._model, self._data, self._fid)
+        current = np.asarray(pose.rotation @ self._offset_rotation)
+        e, de_dw = signed_error(self._desired_inverse @ current, self.spec.parameterization)
+        rows = self._bounded
+        outside = np.abs(e[rows]) > self._zone
+        jac = de_dw[rows] @ (self._offset_rotation.T @ J)
+        return np.asarray(jac * outside[:, np.newaxis])
+
+
+BoundPathConstraint = BoundConstraint | BoundTolerances
+"""A path constraint resolved in a scene."""
+
 
 def bind_constraints(
-    constraints: Sequence[OrientationConstraint] | None,
+    constraints: Sequence[OrientationConstraint | OrientationTolerances] | None,
     scene: PlanningScene,
     joint_indices: IntArray,
-) -> list[BoundConstraint]:
+) -> list[BoundPathConstraint]:
     """Resolve ``constraints`` (None: none) in ``scene`` for states of the given group columns.
 
     Raises:
         TypeError: A constraint of an unsupported type.
         SceneError: An unknown frame, or a world object's frame.
     """
-    out = []
+    out: list[BoundPathConstraint] = []
     for spec in constraints or ():
-        if not isinstance(spec, OrientationConstraint):
+        if isinstance(spec, OrientationConstraint):
+            out.append(BoundConstraint(spec, scene, joint_indices))
+        elif isinstance(spec, OrientationTolerances):
+            out.append(BoundTolerances(spec, scene, joint_indices))
+        else:
             raise TypeError(f"unsupported path constraint: {spec!r}")
-        out.append(BoundConstraint(spec, scene, joint_indices))
     return out
 
 
-def constraint_problem(constraints: Sequence[BoundConstraint], q_group: FloatArray) -> str:
+def constraint_problem(constraints: Sequence[BoundPathConstraint], q_group: FloatArray) -> str:
     """``"violates the path constraint on 'x': ..."`` for the first violated one, or ""."""
     for c in constraints:
-        if not c.satisfied(q_group):
-            return (
-                f"violates the path constraint on '{c.spec.frame}': its axis is "
-                f"{c.angle(q_group):.3g} rad from the direction (tolerance {c.spec.tolerance:g})"
-            )
+        problem = c.problem(q_group)
+        if problem:
+            return problem
     return ""
 
 
 def full_state_problem(
-    constraints: Sequence[BoundConstraint], joint_indices: IntArray
+    constraints: Sequence[BoundPathConstraint], joint_indices: IntArray
 ) -> Callable[[FloatArray], str] | None:
     """:func:`constraint_problem` on full states, for the dense re-check (None if none)."""
     if not constraints:

@@ -51,7 +51,7 @@ from taskc.solvers.base import (
 )
 from taskc.solvers.cone_residual import cone_constraint
 from taskc.solvers.constraints import (
-    BoundConstraint,
+    BoundPathConstraint,
     bind_constraints,
     constraint_problem,
     full_state_problem,
@@ -125,7 +125,7 @@ class OmplSettings(PlannerSettings):
 
     planner: str = "RRTConnect"
     planner_params: Mapping[str, PlannerParam] = field(default_factory=dict)
-    resolution: float = 0.002
+    resolution: float = 0.008
     simplify: bool = True
     simplify_timeout_s: float = 0.5
     num_planning_attempts: int = 1
@@ -384,7 +384,7 @@ def _length(result: SolverResult) -> float:
 
 
 def _validity(
-    scene: PlanningScene, idx: np.ndarray, constraints: list[BoundConstraint]
+    scene: PlanningScene, idx: np.ndarray, constraints: list[BoundPathConstraint]
 ) -> Callable[[FloatArray], bool]:
     buffer = np.array(scene.q, dtype=float)
     is_valid = scene.is_valid
@@ -407,7 +407,7 @@ def _validity(
 
 
 def _batch_validity(
-    scene: PlanningScene, idx: np.ndarray, constraints: list[BoundConstraint]
+    scene: PlanningScene, idx: np.ndarray, constraints: list[BoundPathConstraint]
 ) -> Callable[[FloatArray], bool]:
     """Whether every row of a ``(M, dof)`` array of group states is valid: one collision call.
 
@@ -469,14 +469,16 @@ def _planning_scene(
     return scene
 
 
-def _projects(settings: OmplSettings, constraints: list[BoundConstraint]) -> bool:
+def _projects(settings: OmplSettings, constraints: list[BoundPathConstraint]) -> bool:
     if not constraints or settings.constraint_method == "rejection":
+        return False
+    if sum(c.codim for c in constraints) == 0:
         return False
     if settings.constraint_method == "projection":
         return True
-    return min(c.spec.tolerance for c in constraints) < PROJECTION_BELOW
+    return min(c.tightest for c in constraints) < PROJECTION_BELOW
 
 
-def _projection(constraints: list[BoundConstraint]) -> PathConstraint | None:
-    """One dead-zone residual for all orientation constraints (zero inside every cone)."""
+def _projection(constraints: list[BoundPathConstraint]) -> PathConstraint | None:
+    """One dead-zone residual for all orientation constraints (zero where all hold)."""
     return cone_constraint(constraints) if constraints else None

@@ -255,10 +255,20 @@ ik_frame keeps its current orientation.
 
 
 class OrientationConstraint(SpecModel):
-    """Keep a link's (or attached object's) orientation within tolerances, e.g. upright."""
+    """MoveIt's orientation constraint: keep a link's orientation within per-axis tolerances.
+
+    The error is the rotation from the target orientation to the link's current
+    one, expressed in the target frame as XYZ Euler angles or as a rotation
+    vector; each component's absolute value must stay within its tolerance
+    (MoveIt's ``OrientationConstraint::decide``). ``tolerance: [0.1, 0.1, 3.1416]``
+    keeps a bottle upright and lets it turn freely about its own z axis.
+    """
 
     link: Name = Field(description="The link or attached object whose orientation is kept.")
-    frame: Name = Field(default="world", description="The frame the orientation is given in.")
+    frame: Literal["world"] = Field(
+        default="world",
+        description="The frame the target orientation is given in (the world frame).",
+    )
     rpy: RPY | None = Field(
         default=None,
         description="Target orientation [roll, pitch, yaw] (rad); default: the orientation "
@@ -266,11 +276,20 @@ class OrientationConstraint(SpecModel):
     )
     quat: Quat | None = Field(default=None, description="Target orientation as [x, y, z, w].")
     tolerance: Annotated[Annotated[tuple[NonNegative, ...], Len(3, 3)], length(3, "[x, y, z]")] = (
-        Field(description="Allowed deviation about the x, y, z axes (rad).")
+        Field(
+            description="MoveIt's absolute_x/y/z_axis_tolerance: the largest absolute error "
+            "component about x, y and z (rad); π or more leaves that axis free."
+        )
     )
-    parameterization: Literal["rotation_vector", "xyz_euler_angles"] = Field(
-        default="rotation_vector",
-        description="How the deviation is measured (MoveIt's OrientationConstraint).",
+    parameterization: Literal["xyz_euler_angles", "xyz_euler", "rotation_vector"] = Field(
+        default="xyz_euler_angles",
+        description="How the error is expressed: intrinsic XYZ Euler angles (MoveIt's default; "
+        "'xyz_euler' is the same) or a rotation vector (angle times axis).",
+    )
+    weight: NonNegative = Field(
+        default=1.0,
+        description="MoveIt's relative importance of the constraint; recorded, it does not "
+        "change whether a state satisfies it.",
     )
 
     @model_validator(mode="after")

@@ -11,7 +11,12 @@ from taskc.robot.model import RobotModel
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import PlannerSettings, Solver
-from taskc.solvers.constraints import OrientationConstraint, bind_constraints, full_state_problem
+from taskc.solvers.constraints import (
+    OrientationConstraint,
+    OrientationTolerances,
+    bind_constraints,
+    full_state_problem,
+)
 from taskc.solvers.dense_check import DenseCheck, check_trajectory
 from taskc.solvers.finish import MAX_WAYPOINT_STEP, PATH_TOLERANCE, resample
 from taskc.timing import time_parameterize
@@ -80,7 +85,7 @@ def _scene_difference(a: PlanningScene, b: PlanningScene) -> str:
 def merge_parallel(
     scene: PlanningScene,
     parts: Sequence[tuple[Solver, JointTrajectory]],
-    path_constraints: Sequence[OrientationConstraint] = (),
+    path_constraints: Sequence[OrientationConstraint | OrientationTolerances] = (),
 ) -> tuple[JointTrajectory | None, str]:
     """Run the groups' paths in parallel as one trajectory, timed and densely re-checked.
 

@@ -21,7 +21,12 @@ from taskc.errors import TaskcError, unknown_name
 from taskc.robot.ik import solution_distance, solve_ik
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene, SceneError
-from taskc.solvers.constraints import OrientationConstraint, bind_constraints, constraint_problem
+from taskc.solvers.constraints import (
+    OrientationConstraint,
+    OrientationTolerances,
+    bind_constraints,
+    constraint_problem,
+)
 from taskc.solvers.frames import resolve_frame
 from taskc.stages._gen_common import (
     StateSpec,
@@ -160,7 +165,10 @@ class ComputeIK(Wrapper):
         min_solution_distance: float = 0.1,
         ignore_collisions: bool = False,
         default_pose: StateSpec | None = None,
-        constraints: Sequence[OrientationConstraint] | OrientationConstraint | None = None,
+        constraints: Sequence[OrientationConstraint | OrientationTolerances]
+        | OrientationConstraint
+        | OrientationTolerances
+        | None = None,
         target_pose: FramePose | pin.SE3 | None = None,
         max_ik_attempts: int = IK_ATTEMPTS,
         timeout: float | None = None,
@@ -206,7 +214,7 @@ class ComputeIK(Wrapper):
             p.set(
                 "constraints",
                 (constraints,)
-                if isinstance(constraints, OrientationConstraint)
+                if isinstance(constraints, (OrientationConstraint, OrientationTolerances))
                 else tuple(constraints),
             )
         p.set("min_solution_distance", min_solution_distance)

@@ -331,11 +331,15 @@ def _fit_spline(
         The waypoints the spline passes through, their path parameters (chord
         length) and the ``toppra.SplineInterpolator``.
     """
+    from scipy.interpolate import CubicSpline  # type: ignore[import-untyped]
+
     points = waypoints
     fractions = np.linspace(0.0, 1.0, 2 * CHECK_SAMPLES + 1)[1:-1]
     for round_ in range(DENSIFY_ROUNDS + 1):
         knots = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-        spline = ta.SplineInterpolator(knots, points)
+        # The spline toppra's SplineInterpolator fits (not-a-knot), without the two
+        # derivative splines it also builds: those are only needed once, at the end.
+        spline = CubicSpline(knots, points, bc_type="not-a-knot")
         s = (knots[:-1, np.newaxis] + np.diff(knots)[:, np.newaxis] * fractions).ravel()
         line = _polyline_at(points, knots, s)
         deviation = np.abs(np.asarray(spline(s), dtype=float).reshape(line.shape) - line).max(
@@ -347,7 +351,7 @@ def _fit_spline(
         middles = 0.5 * (points[:-1][split] + points[1:][split])
         order = np.concatenate([np.arange(len(points)), np.flatnonzero(split) + 0.5])
         points = np.vstack([points, middles])[np.argsort(order, kind="stable")]
-    return points, knots, spline
+    return points, knots, ta.SplineInterpolator(knots, points)
 
 
 def initial_gridpoints(knots: FloatArray, min_gridpoints: int) -> FloatArray:
@@ -477,6 +481,9 @@ def _import_toppra() -> tuple[Any, Any, Any]:
         import toppra
         import toppra.algorithm
         import toppra.constraint
+        import toppra.solverwrapper
+
+        _memoize_available_solvers(toppra.solverwrapper)
     finally:
         if stub is not None and sys.modules.get("matplotlib.pyplot") is stub:
             del sys.modules["matplotlib.pyplot"]
@@ -484,3 +491,23 @@ def _import_toppra() -> tuple[Any, Any, Any]:
             if parent is not None and getattr(parent, "pyplot", None) is stub:
                 delattr(parent, "pyplot")
     return toppra, toppra.constraint, toppra.algorithm
+
+
+def _memoize_available_solvers(solverwrapper: Any) -> None:
+    """Let toppra look for its optional LP solvers once per process, not once per solve.
+
+    ``TOPPRA(...)`` calls ``toppra.solverwrapper.available_solvers()`` every time
+    it is built, and that searches the import path for four optional packages:
+    about a quarter of a short path's timing (measured, docs/performance.md).
+    Which packages are installed does not change while taskc runs.
+    """
+    original = solverwrapper.available_solvers
+    if getattr(original, "taskc_memoized", False):
+        return
+    answer = original(output_msg=False)
+
+    def available_solvers(output_msg: bool = True) -> Any:
+        return answer
+
+    available_solvers.taskc_memoized = True  # type: ignore[attr-defined]
+    solverwrapper.available_solvers = available_solvers
