@@ -31,8 +31,11 @@ from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.orientation_error import (
+    EPSILON,
     Parameterization,
+    absolute_error,
     orientation_error,
+    signed_components,
     signed_error,
     within,
 )
@@ -255,6 +258,8 @@ class BoundTolerances:
         self._desired_inverse = np.ascontiguousarray(desired.T)
         self._bounded = np.flatnonzero(self.tolerances < np.pi)
         self._zone = SHRINK * self.tolerances[self._bounded]
+        self._z_tolerance = spec.tolerances[2]
+        self._limits = tuple(t + EPSILON for t in spec.tolerances)
 
     def rotation(self, q_group: FloatArray) -> FloatArray:
         """The frame's world orientation at ``q_group``."""
@@ -264,17 +269,22 @@ class BoundTolerances:
         pose = pin.updateFramePlacement(self._model, self._data, self._fid)
         return np.asarray(pose.rotation @ self._offset_rotation)
 
+    def _rotation_error(self, q_group: FloatArray) -> FloatArray:
+        return np.asarray(self._desired_inverse @ self.rotation(q_group))
+
     def error(self, q_group: FloatArray) -> FloatArray:
         """MoveIt's absolute per-axis error (rad) at ``q_group``."""
         return orientation_error(
-            self._desired_inverse @ self.rotation(q_group),
-            self.spec.parameterization,
-            self.spec.tolerances[2],
+            self._rotation_error(q_group), self.spec.parameterization, self.spec.tolerances[2]
         )
 
     def satisfied(self, q_group: FloatArray) -> bool:
         """Whether every error component is within its tolerance (MoveIt's ``decide``)."""
-        return within(self.error(q_group), self.tolerances)
+        error = absolute_error(
+            self._rotation_error(q_group), self.spec.parameterization, self._z_tolerance
+        )
+        x, y, z = self._limits
+        return error[0] < x and error[1] < y and error[2] < z
 
     @property
     def tightest(self) -> float:
@@ -301,9 +311,7 @@ class BoundTolerances:
 
     def dead_zone(self, q_group: FloatArray) -> FloatArray:
         """Per bounded axis, how far the signed error is beyond the (shrunk) tolerance."""
-        e, _ = signed_error(
-            self._desired_inverse @ self.rotation(q_group), self.spec.parameterization
-        )
+        e = signed_components(self._rotation_error(q_group), self.spec.parameterization)
         e = e[self._bounded]
         return np.asarray(np.sign(e) * np.maximum(np.abs(e) - self._zone, 0.0))
 

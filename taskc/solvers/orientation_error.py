@@ -51,31 +51,61 @@ def xyz_euler(rotation: FloatArray) -> tuple[FloatArray, bool]:
         The angles (``a, c ∈ (-π, π]``, ``b ∈ [-π/2, π/2]``) and whether the
         decomposition is regular (False at gimbal lock, where ``c`` is set to 0).
     """
-    r = rotation
-    s = float(np.clip(r[0, 2], -1.0, 1.0))
+    a, b, c, regular = _euler(np.asarray(rotation, dtype=float).tolist())
+    return np.array([a, b, c]), regular
+
+
+def _euler(r: list[list[float]]) -> tuple[float, float, float, bool]:
+    s = min(1.0, max(-1.0, r[0][2]))
     b = math.asin(s)
     if abs(s) < GIMBAL_LOCK:
-        a = math.atan2(-r[1, 2], r[2, 2])
-        c = math.atan2(-r[0, 1], r[0, 0])
-        return np.array([a, b, c]), True
-    return np.array([math.atan2(r[2, 1], r[1, 1]), b, 0.0]), False
+        return math.atan2(-r[1][2], r[2][2]), b, math.atan2(-r[0][1], r[0][0]), True
+    return math.atan2(r[2][1], r[1][1]), b, 0.0, False
 
 
 def orientation_error(
     rotation_error: FloatArray, parameterization: Parameterization, z_tolerance: float
 ) -> FloatArray:
     """MoveIt's per-axis absolute error of ``R_err = R_desired⁻¹ R_current`` (rad, ``(3,)``)."""
+    return np.array(absolute_error(rotation_error, parameterization, z_tolerance))
+
+
+def absolute_error(
+    rotation_error: FloatArray, parameterization: Parameterization, z_tolerance: float
+) -> tuple[float, float, float]:
+    """:func:`orientation_error` as three floats (the planner's inner loop)."""
+    r = rotation_error.tolist()
     if parameterization == "rotation_vector":
-        return np.abs(np.asarray(pin.log3(rotation_error), dtype=float))
-    angles, regular = xyz_euler(rotation_error)
-    if not regular and normalize_absolute_angle(angles[0]) > z_tolerance + EPSILON:
-        angles = np.array([0.0, angles[1], angles[0]])
-    return np.array([normalize_absolute_angle(float(v)) for v in angles])
+        x, y, z = _log3(r, rotation_error)
+        return abs(x), abs(y), abs(z)
+    a, b, c, regular = _euler(r)
+    if not regular and normalize_absolute_angle(a) > z_tolerance + EPSILON:
+        a, c = 0.0, a
+    return normalize_absolute_angle(a), normalize_absolute_angle(b), normalize_absolute_angle(c)
 
 
-def within(error: FloatArray, tolerances: FloatArray) -> bool:
+def _log3(r: list[list[float]], matrix: FloatArray) -> tuple[float, float, float]:
+    """The rotation vector of ``r`` (``matrix`` as nested lists), in plain floats."""
+    cos = min(1.0, max(-1.0, 0.5 * (r[0][0] + r[1][1] + r[2][2] - 1.0)))
+    angle = math.acos(cos)
+    if angle > math.pi - 1e-3:  # the skew part vanishes near π: pinocchio's careful log
+        x, y, z = pin.log3(matrix).tolist()
+        return x, y, z
+    k = 0.5 if angle < 1e-9 else 0.5 * angle / math.sin(angle)
+    return k * (r[2][1] - r[1][2]), k * (r[0][2] - r[2][0]), k * (r[1][0] - r[0][1])
+
+
+def within(error: FloatArray | tuple[float, ...], tolerances: FloatArray) -> bool:
     """MoveIt's verdict: every component strictly below its tolerance plus epsilon."""
-    return bool(np.all(error < tolerances + EPSILON))
+    return all(e < t + EPSILON for e, t in zip(error, tolerances.tolist(), strict=True))
+
+
+def signed_components(rotation_error: FloatArray, parameterization: Parameterization) -> FloatArray:
+    """The signed error components (rotation vector, or Euler angles ``a, b, c``)."""
+    r = rotation_error.tolist()
+    if parameterization == "rotation_vector":
+        return np.array(_log3(r, rotation_error))
+    return np.array(_euler(r)[:3])
 
 
 def signed_error(

@@ -69,8 +69,8 @@ class _OmplConstraint(ob.Constraint):
 
     def function(self, x: FloatArray, out: FloatArray) -> None:
         self.function_calls += 1
-        out[:] = np.asarray(self._function(np.array(x, dtype=float)), dtype=float).reshape(-1)
+        out[:] = np.asarray(self._function(np.asarray(x, dtype=float)), dtype=float).reshape(-1)
 
     def jacobian(self, x: FloatArray, out: FloatArray) -> None:
         self.jacobian_calls += 1
-        out[:, :] = np.asarray(self._jacobian(np.array(x, dtype=float)), dtype=float)
+        out[:, :] = np.asarray(self._jacobian(np.asarray(x, dtype=float)), dtype=float)

@@ -9,17 +9,20 @@ A pose goal becomes a goal *set*: several collision-free IK solutions (the
 start state as the first seed, then seeds from the request's generator), of
 which the planner reaches whichever it can.
 
-Orientation path constraints (:class:`~taskc.solvers.constraints.OrientationConstraint`)
-are planned in one of two ways. *Rejection*: the validity checker treats a
-state whose axis leaves the tolerance cone as invalid. *Projection*: OMPL's
+Orientation path constraints (MoveIt's per-axis
+:class:`~taskc.solvers.constraints.OrientationTolerances`, or an axis cone
+:class:`~taskc.solvers.constraints.OrientationConstraint`) are planned in one of
+two ways. *Rejection*: the validity checker treats a state that violates a
+constraint as invalid. *Projection*: OMPL's
 ``ProjectedStateSpace`` with a dead-zone residual
 (:mod:`taskc.solvers.cone_residual`) pulls every sample and motion step into
-the cone. Measured on the Panda keeping the hand pointing down around a box
-(``bench/bench_planning.py --constraints``): at 0.15 rad rejection is about 5×
-faster (the projection runs Newton steps through Python callbacks); at 0.03 rad
-only projection finds paths. ``constraint_method="auto"`` (the default) picks
-by the tolerance. Either way every state of the returned trajectory is
-checked against the cone.
+the tolerances. Measured on the Panda keeping the hand pointing down around a
+box (``bench/bench_planning.py --constraints``): at 0.15 rad rejection is about
+5× faster (the projection runs Newton steps through Python callbacks); at 0.1
+rad and below projection finds paths where rejection finds none.
+``constraint_method="auto"`` (the default) picks by the tightest tolerance
+(:data:`PROJECTION_BELOW`). Either way every state of the returned trajectory
+is checked against the constraints.
 
 A path that fails the dense re-check (a collision between the planner's
 checked states) is not accepted: planning is repeated with the next seed and
@@ -74,10 +77,13 @@ Simplifier = Literal["taskc", "ompl"]
 DEFAULT_TIMEOUT_S = 1.0
 
 #: ``constraint_method="auto"`` projects when a tolerance is below this (rad).
-#: Measured on the Panda (hand pointing down, around a box, 4 problems each):
-#: 0.03 rad, rejection 0/4 solved, projection 3/4; 0.06 rad, 3/4 either way;
-#: 0.15 rad, rejection 10/10 (median 0.11 s), projection 9/10 (median 0.62 s).
-PROJECTION_BELOW = 0.05
+#: Measured on the Panda (hand pointing down, around a box, 4 problems each, a
+#: cone): 0.03 rad, rejection 0/4 solved, projection 3/4; 0.06 rad, 3/4 either
+#: way; 0.15 rad, rejection 10/10 (median 0.11 s), projection 9/10 (median
+#: 0.62 s). MTC's constrained.py demo (a held box level within 0.1 rad about x
+#: and y, around a sphere): rejection 0/3 within 5 s, projection 9/10, median
+#: 0.65 s (machine at load 10).
+PROJECTION_BELOW = 0.15
 
 #: Fractions of ``padding`` tried in turn: the first at which the start and
 #: every goal are still collision-free is planned with (none: no padding).
@@ -96,8 +102,13 @@ class OmplSettings(PlannerSettings):
             ``RRTConnectkConfigDefault`` is accepted).
         planner_params: Planner parameters by name, e.g. ``{"range": 0.5}``.
         resolution: OMPL's motion-check resolution, a fraction of the joint
-            box's diagonal (0.002 ≈ 0.026 rad on the Panda arm); OMPL's default
-            0.01 misses thin obstacles.
+            box's diagonal (0.008 ≈ 0.1 rad on the Panda arm). Coarse on
+            purpose: the planner's checks only guide the search; what is
+            returned passes the dense re-check (``max_link_step``), and a path
+            that fails it is planned again at half the resolution. At 0.002
+            the planner's checks were a third of a Panda request's collision
+            checks and never caught what the re-check then found (40 problems
+            around a box, docs/performance.md).
         simplify: Shortcut and smooth the path.
         simplify_timeout_s: Time budget of the simplification.
         num_planning_attempts: Independent attempts (seeds); the shortest path wins.
@@ -107,7 +118,7 @@ class OmplSettings(PlannerSettings):
             gives the same goal set.
         ik_timeout_s: Time cap of that IK (reached only on a slow machine).
         constraint_method: How orientation path constraints are planned:
-            ``"rejection"`` (states outside the cone are invalid),
+            ``"rejection"`` (states that violate one are invalid),
             ``"projection"`` (OMPL's ``ProjectedStateSpace``), or ``"auto"``:
             projection when a tolerance is below :data:`PROJECTION_BELOW` rad,
             else rejection.

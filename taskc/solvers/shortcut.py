@@ -7,7 +7,9 @@ one batched call at the dense-check step (so an accepted shortcut is already
 valid at the resolution the final re-check uses):
 
 1. *vertex reduction* (string pulling): from each kept vertex, jump to the
-   farthest later vertex reachable in a straight line;
+   last vertex if the straight segment to it is valid, else try the vertex
+   halfway there, and so on (a few checks per vertex even on the dense paths of
+   constrained planning, where trying every vertex took seconds);
 2. *random shortcuts*: pick two points on the path (uniformly by arc length,
    from the request's generator) and replace the part between them by a
    straight segment when that is valid and shorter.
@@ -80,7 +82,7 @@ def _reduce_vertices(
     while i < n - 1:
         j = n - 1
         while j > i + 1 and not segment_ok(path[i], path[j]):
-            j -= 1
+            j = i + (j - i) // 2
         kept.append(j)
         i = j
     return path[kept]

@@ -107,3 +107,53 @@ def test_free_path_is_ok():
     b[0] += 0.5
     check = check_states(scene, np.vstack([scene.q, b]))
     assert check.ok and check.checks >= 0.5 * robot_reach_weights(panda())[0] / 0.01
+
+
+def held_rod_scene() -> PlanningScene:
+    """Plate, table and a held rod, with the rod allowed to touch the table (an ACM entry)."""
+    scene = plate_scene().with_object(
+        CollisionObject("table", Box((1.2, 1.2, 0.05)), at(0.3, 0.0, -0.03))
+    )
+    tip = scene.frame_pose("tcp") * pin.SE3(np.eye(3), np.array([0.0, 0.0, 0.15]))
+    rod = CollisionObject("rod", Box((0.02, 0.02, 0.3)), tip)
+    fingers = ["panda_hand", "panda_leftfinger", "panda_rightfinger"]
+    held = scene.with_object(rod).attach("rod", "panda_link8", fingers)
+    return held.allow("rod", "table").allow("panda_hand", "plate")
+
+
+def test_batched_checks_give_the_per_state_answers_on_random_segments():
+    """One compiled call per batch agrees with one is_valid call per state, state by state."""
+    scene = held_rod_scene()
+    robot = panda()
+    weights = reach_weights(scene)
+    rng = np.random.default_rng(3)
+    verdicts = set()
+    for _ in range(60):
+        a = robot.random_state(rng)
+        b = np.clip(a + rng.normal(0.0, 0.4, robot.nq), robot.lower, robot.upper)
+        dense, _ = subdivide(np.vstack([a, b]), weights, 0.01)
+        one_by_one = np.array([scene.is_valid(q) for q in dense])
+        assert np.array_equal(scene.are_valid(dense), one_by_one)
+        assert scene.all_valid(dense) == bool(one_by_one.all())
+        check = check_states(scene, np.vstack([a, b]))
+        in_limits = np.all((dense >= robot.lower - 1e-6) & (dense <= robot.upper + 1e-6), axis=1)
+        first_bad = np.flatnonzero(~(one_by_one & in_limits))
+        assert check.ok == (len(first_bad) == 0)
+        if not check.ok and one_by_one[: first_bad[0] + 1].all():
+            assert "joint limit" in check.comment
+        elif not check.ok:
+            # The first colliding dense state, the same one a per-state loop finds.
+            assert np.array_equal(check.state, dense[first_bad[0]])
+        verdicts.add(check.ok)
+    assert verdicts == {True, False}
+
+
+def test_allowed_pairs_and_touch_links_are_honoured_by_the_batch():
+    scene = held_rod_scene()
+    strict = scene.forbid("rod", "table").forbid("panda_hand", "plate")
+    robot = panda()
+    rng = np.random.default_rng(4)
+    states = np.array([robot.random_state(rng) for _ in range(300)])
+    for s in (scene, strict):
+        assert np.array_equal(s.are_valid(states), [s.is_valid(q) for q in states])
+    assert np.any(scene.are_valid(states) & ~strict.are_valid(states))

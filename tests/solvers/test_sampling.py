@@ -6,6 +6,7 @@ import pytest
 from solver_scenes import GROUP, around_the_box, box_scene, independent_recheck, panda
 
 from taskc.errors import ConfigError
+from taskc.scene import Box, CollisionObject, PlanningScene
 from taskc.solvers.constraints import OrientationConstraint, bind_constraints
 from taskc.solvers.factory import make_solver
 from taskc.solvers.sampling import OmplSettings, OmplSolver
@@ -174,3 +175,21 @@ def test_projection_method_keeps_the_cone_too():
     assert_valid_trajectory(scene, result)
     bound = bind_constraints([down], scene, result.joint_indices)[0]
     assert max(bound.angle(q) for q in result.trajectory.positions) <= 0.1
+
+
+def test_a_thin_plate_the_coarse_motion_checks_step_over_is_still_avoided():
+    """The planner's own edge checks are coarse; the dense re-check (and re-planning) is not."""
+    robot = panda()
+    pose = pin.SE3(
+        pin.utils.rotate("z", 0.3), np.array([0.3 * np.cos(0.3), 0.3 * np.sin(0.3), 0.45])
+    )
+    plate = CollisionObject("plate", Box((0.15, 0.005, 0.3)), pose)
+    scene = PlanningScene(robot, robot.state("ready"), [plate])
+    a = robot.state({"panda_joint1": -0.3}, base=robot.state("ready"))
+    b = robot.state({"panda_joint1": 0.9}, base=robot.state("ready"))
+    assert independent_recheck(scene, np.vstack([a, b]), step=0.01) is not None
+    coarse = OmplSolver(OmplSettings(resolution=0.05, simplify=False, padding=0.0))
+    for seed in range(3):
+        result = coarse.plan(scene.with_state(a), b, GROUP, 5.0, rng=seed)
+        assert result.success, result.comment
+        assert independent_recheck(scene, result.full_positions()) is None
