@@ -6,9 +6,9 @@
 # orientation may deviate by at most 0.1 rad about x and y (any rotation about z).
 # Deviations: the current state is "ready" with the hand "open" around the box (the
 # demo's robot starts in "ready"; closed fingers would be inside the box, and the scene
-# edit fails in collision). The constraint keeps the box's orientation as it is at the
-# start of the motion (the box is rotated 90° about x), as a cone of 0.1 rad about its
-# z axis: taskc's form of MTC's x/y tolerance 0.1 with z free (3.14).
+# edit fails in collision). The constraint is the demo's, with MoveIt's semantics: the
+# rotation from the box's orientation at the start of the motion to its current one, as
+# a rotation vector, at most 0.1 rad about the box's x and y axes, z free (3.14).
 # Resolved interfaces: GEN FW FW.
 task: constrained
 robot: panda

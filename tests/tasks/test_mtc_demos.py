@@ -439,3 +439,42 @@ def test_constrained_keeps_the_box_level(panda: RobotModel, planned: Planned) ->
     for pose in hand:
         tilt = np.arccos(np.clip((pose.rotation @ in_hand) @ box_z, -1.0, 1.0))
         assert tilt <= 0.1 + 1e-3
+
+
+def _moveit_error(desired: np.ndarray, current: np.ndarray, parameterization: str) -> np.ndarray:
+    """MoveIt's orientation error of ``current`` from ``desired``, computed with scipy."""
+    from scipy.spatial.transform import Rotation
+
+    rotation = Rotation.from_matrix(desired.T @ current)
+    if parameterization == "rotation_vector":
+        return np.abs(rotation.as_rotvec())
+    return np.abs(rotation.as_euler("XYZ"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("parameterization", ["rotation_vector", "xyz_euler_angles"])
+def test_constrained_demo_within_moveits_tolerances_at_every_waypoint(
+    panda: RobotModel, tmp_path: Path, parameterization: str
+) -> None:
+    """The box's orientation error, MoveIt's metric, within [0.1, 0.1, 3.14] on every waypoint."""
+    text = (TASKS / "constrained.yaml").read_text()
+    assert "parameterization: rotation_vector" in text
+    task = tmp_path / "constrained.yaml"
+    task.write_text(text.replace("rotation_vector", parameterization))
+    out = tmp_path / "out"
+    args = ["plan", str(task), "--no-record", "--out", str(out), "--max-solutions", "1"]
+    result = CliRunner().invoke(app, args)
+    assert result.exit_code == 0, result.output
+    assert check_solution_file(out / "solution.json").ok
+    document = read_solution_file(out / "solution.json")
+    (solution,) = document.solutions
+    (motion,) = motions(solution)
+    hand = link_path(
+        panda, document, states(document, motion, start_of(document, solution)), "panda_hand"
+    )
+    box = pin.Quaternion(0.7071068, 0.7071068, 0.0, 0.0).normalized().matrix()  # (w, x, y, z)
+    in_hand = hand[0].rotation.T @ box
+    tolerances = np.array([0.1, 0.1, 3.14])
+    for pose in hand:
+        error = _moveit_error(box, pose.rotation @ in_hand, parameterization)
+        assert np.all(error <= tolerances + 1e-9), error
