@@ -6,6 +6,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from taskc.core.cost import CostTerm
+from taskc.spec.constraints import JointConstraint, PositionConstraint
 from taskc.spec.costs import (
     Clearance,
     Constant,
@@ -104,11 +105,53 @@ def orientation(value: OrientationConstraint) -> Any:
     )
 
 
+def position(value: PositionConstraint) -> Any:
+    """The solver's position region for a position constraint spec."""
+    from taskc.solvers.constraints import PositionRegion
+
+    rotation = se3(Transform(rpy=value.rpy)).rotation
+    x, y, z = (float(v) for v in value.xyz)
+    ox, oy, oz = (float(v) for v in value.target_point_offset)
+    box = None
+    if value.box is not None:
+        bx, by, bz = (float(v) for v in value.box)
+        box = (bx, by, bz)
+    return PositionRegion(
+        value.link,
+        (x, y, z),
+        (ox, oy, oz),
+        tuple(tuple(float(v) for v in row) for row in rotation),
+        box,
+        None if value.sphere is None else float(value.sphere),
+        float(value.weight),
+    )
+
+
+def joint(value: JointConstraint) -> Any:
+    """The solver's joint range for a joint constraint spec."""
+    from taskc.solvers.constraints import JointRange
+
+    return JointRange(
+        value.joint,
+        float(value.position),
+        float(value.tolerance_above),
+        float(value.tolerance_below),
+        float(value.weight),
+    )
+
+
 def constraints(value: PathConstraints | None) -> tuple[Any, ...]:
-    """Path constraints as a tuple of solver constraints."""
+    """Path constraints as a tuple of solver constraints (orientation, position, joint)."""
     if value is None:
         return ()
-    return tuple(orientation(c) for c in as_tuple(value.orientation))
+    out: list[Any] = []
+    if value.orientation is not None:
+        out += [orientation(c) for c in as_tuple(value.orientation)]
+    if value.position is not None:
+        out += [position(c) for c in as_tuple(value.position)]
+    if value.joint is not None:
+        out += [joint(c) for c in as_tuple(value.joint)]
+    return tuple(out)
 
 
 def _mode(name: str) -> Any:

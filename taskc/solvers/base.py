@@ -33,14 +33,14 @@ from numpy.typing import NDArray
 
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
-from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
+from taskc.solvers.constraints import PathConstraintSpec
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 RandomSource = np.random.Generator | int | None
 """A ``numpy.random.Generator``, an integer seed, or None (seed 0): never global state."""
 
-PathConstraints = Sequence[OrientationConstraint | OrientationTolerances]
+PathConstraints = Sequence[PathConstraintSpec]
 """Constraints every state of a path keeps (empty: none)."""
 
 

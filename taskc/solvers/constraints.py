@@ -20,6 +20,7 @@ zero wherever the constraint holds (``codim``, ``dead_zone``, ``dead_zone_jacobi
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -331,12 +332,218 @@ class BoundTolerances:
         return np.asarray(jac * outside[:, np.newaxis])
 
 
-BoundPathConstraint = BoundConstraint | BoundTolerances
+@dataclass(frozen=True)
+class PositionRegion:
+    """MoveIt's ``PositionConstraint``: a point on a frame stays inside a box or a sphere.
+
+    Attributes:
+        frame: A robot link or tool frame, or an attached object or its subframe.
+        offset: The point in ``frame`` (MoveIt's ``target_point_offset``), m.
+        center: Centre of the region in the world frame, m.
+        rotation: Orientation of the region (a 3×3 rotation matrix, row-major
+            nested tuples) in the world frame.
+        box: Full sizes ``(x, y, z)`` of a box region, or None.
+        radius: Radius of a sphere region, or None.
+        weight: MoveIt's relative importance; recorded, not used by the check.
+    """
+
+    frame: str
+    center: tuple[float, float, float]
+    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rotation: tuple[tuple[float, ...], ...] = ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+    box: tuple[float, float, float] | None = None
+    radius: float | None = None
+    weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        if (self.box is None) == (self.radius is None):
+            raise ValueError("a position region is a box or a sphere, exactly one of them")
+        if self.box is not None and not all(v > 0 for v in self.box):
+            raise ValueError("box sizes of a position region must be positive")
+        if self.radius is not None and not self.radius > 0:
+            raise ValueError("the radius of a position region must be positive")
+
+
+class BoundPosition:
+    """A :class:`PositionRegion` resolved in a scene, evaluated on group states."""
+
+    def __init__(self, spec: PositionRegion, scene: PlanningScene, joint_indices: IntArray) -> None:
+        robot = scene.robot
+        assert isinstance(robot, RobotModel)
+        self.spec = spec
+        self.link, offset = resolve_frame(scene, spec.frame)
+        self._point_in_link = np.asarray(offset.act(np.asarray(spec.offset, dtype=float)))
+        self._model = robot.model
+        self._data = robot.model.createData()
+        self._fid = robot.frame_id(self.link)
+        self._q = np.array(scene.q, dtype=float)
+        self._cols = np.asarray(joint_indices)
+        self._center = np.asarray(spec.center, dtype=float)
+        self._rotation_t = np.ascontiguousarray(np.asarray(spec.rotation, dtype=float).T)
+        self._half = None if spec.box is None else 0.5 * np.asarray(spec.box, dtype=float)
+
+    def local(self, q_group: FloatArray) -> FloatArray:
+        """The point in the region's frame (relative to its centre) at ``q_group``."""
+        q = self._q
+        q[self._cols] = q_group
+        pin.forwardKinematics(self._model, self._data, q)
+        pose = pin.updateFramePlacement(self._model, self._data, self._fid)
+        return np.asarray(self._rotation_t @ (pose.act(self._point_in_link) - self._center))
+
+    def _excess(self, local: FloatArray, shrink: float) -> FloatArray:
+        if self._half is not None:
+            return np.asarray(np.maximum(np.abs(local) - shrink * self._half, 0.0))
+        assert self.spec.radius is not None
+        return np.array([max(float(np.linalg.norm(local)) - shrink * self.spec.radius, 0.0)])
+
+    def satisfied(self, q_group: FloatArray) -> bool:
+        """Whether the point is inside the region (MoveIt's ``decide``, up to 1e-9 m)."""
+        return bool(np.all(self._excess(self.local(q_group), 1.0) <= 1e-9))
+
+    @property
+    def tightest(self) -> float:
+        """Position regions do not ask for projection by themselves (rad scale: none)."""
+        return math.inf
+
+    @property
+    def codim(self) -> int:
+        """Rows of the dead-zone residual: 3 for a box, 1 for a sphere."""
+        return 3 if self._half is not None else 1
+
+    def problem(self, q_group: FloatArray) -> str:
+        """Why ``q_group`` violates the region, or ""."""
+        excess = float(self._excess(self.local(q_group), 1.0).max())
+        if excess <= 1e-9:
+            return ""
+        region = "box" if self._half is not None else "sphere"
+        return (
+            f"violates the position constraint on '{self.spec.frame}': its point is "
+            f"{excess:.3g} m outside the {region}"
+        )
+
+    def dead_zone(self, q_group: FloatArray) -> FloatArray:
+        """Signed excess beyond the (shrunk) region: per axis (box) or radial (sphere)."""
+        local = self.local(q_group)
+        excess = self._excess(local, SHRINK)
+        return np.asarray(np.sign(local) * excess) if self._half is not None else excess
+
+    def dead_zone_jacobian(self, q_group: FloatArray) -> FloatArray:
+        """Jacobian of :meth:`dead_zone` with respect to the group's joints."""
+        q = self._q
+        q[self._cols] = q_group
+        J = pin.computeFrameJacobian(
+            self._model, self._data, q, self._fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        )[:, self._cols]
+        pose = pin.updateFramePlacement(self._model, self._data, self._fid)
+        point = np.asarray(pose.act(self._point_in_link))
+        r = point - np.asarray(pose.translation)
+        skew = np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+        local_jacobian = self._rotation_t @ (J[:3] - skew @ J[3:])
+        local = self._rotation_t @ (point - self._center)
+        if self._half is not None:
+            outside = np.abs(local) > SHRINK * self._half
+            return np.asarray(local_jacobian * outside[:, np.newaxis])
+        norm = float(np.linalg.norm(local))
+        assert self.spec.radius is not None
+        if norm <= SHRINK * self.spec.radius:
+            return np.zeros((1, len(q_group)))
+        return np.asarray((local / norm) @ local_jacobian).reshape(1, -1)
+
+
+@dataclass(frozen=True)
+class JointRange:
+    """MoveIt's ``JointConstraint``: ``position - below <= q[joint] <= position + above``.
+
+    Attributes:
+        joint: The joint (a one-variable joint).
+        position: The wanted position (rad or m).
+        above: ``tolerance_above``.
+        below: ``tolerance_below``.
+        weight: MoveIt's relative importance; recorded, not used by the check.
+    """
+
+    joint: str
+    position: float
+    above: float
+    below: float
+    weight: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not (self.above >= 0 and self.below >= 0):
+            raise ValueError("joint constraint tolerances must be >= 0")
+
+
+class BoundJoint:
+    """A :class:`JointRange` resolved for a group (a joint outside it keeps its value)."""
+
+    def __init__(self, spec: JointRange, scene: PlanningScene, joint_indices: IntArray) -> None:
+        robot = scene.robot
+        assert isinstance(robot, RobotModel)
+        self.spec = spec
+        index = robot.joint_index(spec.joint)
+        columns = [int(i) for i in np.asarray(joint_indices)]
+        self._column = columns.index(index) if index in columns else None
+        self._fixed = float(scene.q[index])
+        self._low = spec.position - spec.below - EPSILON
+        self._high = spec.position + spec.above + EPSILON
+        self._zone_low = spec.position - SHRINK * spec.below
+        self._zone_high = spec.position + SHRINK * spec.above
+
+    def value(self, q_group: FloatArray) -> float:
+        """The joint's position at ``q_group``."""
+        return self._fixed if self._column is None else float(q_group[self._column])
+
+    def satisfied(self, q_group: FloatArray) -> bool:
+        """Whether the joint is within its range (MoveIt's ``decide``)."""
+        return self._low <= self.value(q_group) <= self._high
+
+    @property
+    def tightest(self) -> float:
+        """Joint ranges do not ask for projection by themselves."""
+        return math.inf
+
+    @property
+    def codim(self) -> int:
+        """One residual row for a joint of the group, none for a joint outside it."""
+        return 0 if self._column is None else 1
+
+    def problem(self, q_group: FloatArray) -> str:
+        """Why ``q_group`` violates the range, or ""."""
+        if self.satisfied(q_group):
+            return ""
+        s = self.spec
+        return (
+            f"violates the joint constraint on '{s.joint}': {self.value(q_group):.4g} is outside "
+            f"[{s.position - s.below:.4g}, {s.position + s.above:.4g}]"
+        )
+
+    def dead_zone(self, q_group: FloatArray) -> FloatArray:
+        """How far the joint is beyond the (shrunk) range (signed); empty outside the group."""
+        if self._column is None:
+            return np.zeros(0)
+        v = self.value(q_group)
+        return np.array([max(v - self._zone_high, 0.0) + min(v - self._zone_low, 0.0)])
+
+    def dead_zone_jacobian(self, q_group: FloatArray) -> FloatArray:
+        """A unit row on the joint's column where the joint is beyond the range."""
+        if self._column is None:
+            return np.zeros((0, len(q_group)))
+        row = np.zeros((1, len(q_group)))
+        v = self.value(q_group)
+        if v > self._zone_high or v < self._zone_low:
+            row[0, self._column] = 1.0
+        return row
+
+
+BoundPathConstraint = BoundConstraint | BoundTolerances | BoundPosition | BoundJoint
 """A path constraint resolved in a scene."""
+
+PathConstraintSpec = OrientationConstraint | OrientationTolerances | PositionRegion | JointRange
+"""Any path constraint a solver takes."""
 
 
 def bind_constraints(
-    constraints: Sequence[OrientationConstraint | OrientationTolerances] | None,
+    constraints: Sequence[PathConstraintSpec] | None,
     scene: PlanningScene,
     joint_indices: IntArray,
 ) -> list[BoundPathConstraint]:
@@ -352,6 +559,10 @@ def bind_constraints(
             out.append(BoundConstraint(spec, scene, joint_indices))
         elif isinstance(spec, OrientationTolerances):
             out.append(BoundTolerances(spec, scene, joint_indices))
+        elif isinstance(spec, PositionRegion):
+            out.append(BoundPosition(spec, scene, joint_indices))
+        elif isinstance(spec, JointRange):
+            out.append(BoundJoint(spec, scene, joint_indices))
         else:
             raise TypeError(f"unsupported path constraint: {spec!r}")
     return out

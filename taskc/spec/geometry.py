@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal, Self
 from annotated_types import Len
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
+from taskc.spec.constraints import JointConstraints, PositionConstraints
 from taskc.spec.fields import (
     RPY,
     Name,
@@ -307,8 +308,26 @@ OrientationConstraints = Annotated[
 
 
 class PathConstraints(SpecModel):
-    """Constraints that hold along a whole motion (MTC ``path_constraints``)."""
+    """Constraints that hold along a whole motion (MTC ``path_constraints``, MoveIt's kinds)."""
 
-    orientation: OrientationConstraints = Field(
-        description="One orientation constraint {link, tolerance, rpy} or a list of them."
+    orientation: OrientationConstraints | None = Field(
+        default=None,
+        description="One orientation constraint {link, tolerance, rpy} or a list of them.",
     )
+    position: PositionConstraints | None = Field(
+        default=None,
+        description="One position constraint {link, box or sphere, xyz} or a list of them.",
+    )
+    joint: JointConstraints | None = Field(
+        default=None,
+        description="One joint constraint {joint, position, tolerance_above, tolerance_below} "
+        "or a list of them.",
+    )
+
+    @model_validator(mode="after")
+    def _something(self) -> Self:
+        if self.orientation is None and self.position is None and self.joint is None:
+            raise spec_error(
+                "give at least one of orientation, position or joint constraints", at=None
+            )
+        return self

@@ -19,7 +19,7 @@ _FRIENDLY = {
     "IkFrameSpec": "{link, xyz, rpy|quat}",
     "Direction": "direction {frame, linear, angular} | {joints}",
     "JointState": "{joints: {name: value}}",
-    "PathConstraints": "constraints {orientation}",
+    "PathConstraints": "constraints {orientation, position, joint}",
     "PropertiesSpec": "properties",
     "OmplPlanner": "{ompl: PLANNER, ...}",
     "CartesianPlanner": "{cartesian: {...}}",

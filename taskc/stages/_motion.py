@@ -15,7 +15,7 @@ from taskc.robot.model import FloatArray, RobotModel
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver, SolverResult
-from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.stages.frames import IKFrame
 
 __all__ = [
@@ -47,7 +47,7 @@ def declare_motion_properties(
     *,
     group: str | None,
     ik_frame: IKFrame | str | None,
-    path_constraints: Sequence[OrientationConstraint | OrientationTolerances] | None,
+    path_constraints: Sequence[PathConstraintSpec] | None,
     marker_ns: str | None,
     with_ik_frame: bool = True,
 ) -> None:

@@ -12,8 +12,7 @@ from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import PlannerSettings, Solver
 from taskc.solvers.constraints import (
-    OrientationConstraint,
-    OrientationTolerances,
+    PathConstraintSpec,
     bind_constraints,
     full_state_problem,
 )
@@ -85,7 +84,7 @@ def _scene_difference(a: PlanningScene, b: PlanningScene) -> str:
 def merge_parallel(
     scene: PlanningScene,
     parts: Sequence[tuple[Solver, JointTrajectory]],
-    path_constraints: Sequence[OrientationConstraint | OrientationTolerances] = (),
+    path_constraints: Sequence[PathConstraintSpec] = (),
 ) -> tuple[JointTrajectory | None, str]:
     """Run the groups' paths in parallel as one trajectory, timed and densely re-checked.
 

@@ -22,8 +22,7 @@ from taskc.robot.ik import solution_distance, solve_ik
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene, SceneError
 from taskc.solvers.constraints import (
-    OrientationConstraint,
-    OrientationTolerances,
+    PathConstraintSpec,
     bind_constraints,
     constraint_problem,
 )
@@ -165,10 +164,7 @@ class ComputeIK(Wrapper):
         min_solution_distance: float = 0.1,
         ignore_collisions: bool = False,
         default_pose: StateSpec | None = None,
-        constraints: Sequence[OrientationConstraint | OrientationTolerances]
-        | OrientationConstraint
-        | OrientationTolerances
-        | None = None,
+        constraints: Sequence[PathConstraintSpec] | PathConstraintSpec | None = None,
         target_pose: FramePose | pin.SE3 | None = None,
         max_ik_attempts: int = IK_ATTEMPTS,
         timeout: float | None = None,
@@ -213,9 +209,7 @@ class ComputeIK(Wrapper):
         if constraints is not None:
             p.set(
                 "constraints",
-                (constraints,)
-                if isinstance(constraints, (OrientationConstraint, OrientationTolerances))
-                else tuple(constraints),
+                (constraints,) if not isinstance(constraints, Sequence) else tuple(constraints),
             )
         p.set("min_solution_distance", min_solution_distance)
         p.set("ignore_collisions", ignore_collisions)

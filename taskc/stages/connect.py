@@ -23,7 +23,7 @@ from taskc.robot.model import RobotModel
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver
-from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.stages._motion import (
     JOIN_TOLERANCE,
     declare_motion_properties,
@@ -97,7 +97,7 @@ class Connect(Connecting):
         planners: Mapping[str, Solver] | Sequence[tuple[str, Solver]],
         merge_mode: MergeMode = "waypoints",
         max_distance: float = 1e-2,
-        path_constraints: Sequence[OrientationConstraint | OrientationTolerances] | None = None,
+        path_constraints: Sequence[PathConstraintSpec] | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,
         forward_properties: Sequence[str] = (),

@@ -58,7 +58,7 @@ from taskc.robot.model import FloatArray
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver
-from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.stages._motion import (
     declare_motion_properties,
     frame_marker,
@@ -124,7 +124,7 @@ class MoveAlong(PropagatingEitherWay):
         waypoints: Sequence[pin.SE3],
         group: str | None = None,
         ik_frame: IKFrame | str | None = None,
-        path_constraints: Sequence[OrientationConstraint | OrientationTolerances] | None = None,
+        path_constraints: Sequence[PathConstraintSpec] | None = None,
         direction: Direction | str | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,

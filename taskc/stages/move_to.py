@@ -23,7 +23,7 @@ from taskc.errors import TaskcError, unknown_name
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver, SolverResult
-from taskc.solvers.constraints import OrientationConstraint, OrientationTolerances
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.stages._motion import (
     declare_motion_properties,
     frame_marker,
@@ -103,7 +103,7 @@ class MoveTo(PropagatingEitherWay):
         goal: Goal | None = None,
         group: str | None = None,
         ik_frame: IKFrame | str | None = None,
-        path_constraints: Sequence[OrientationConstraint | OrientationTolerances] | None = None,
+        path_constraints: Sequence[PathConstraintSpec] | None = None,
         direction: Direction | str | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,

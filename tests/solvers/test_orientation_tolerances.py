@@ -8,7 +8,12 @@ import pytest
 from scipy.spatial.transform import Rotation
 from solver_scenes import GROUP, box_scene, panda
 
-from taskc.solvers.constraints import OrientationTolerances, bind_constraints
+from taskc.solvers.constraints import (
+    JointRange,
+    OrientationTolerances,
+    PositionRegion,
+    bind_constraints,
+)
 from taskc.solvers.orientation_error import orientation_error, signed_error, xyz_euler
 from taskc.solvers.sampling import OmplSettings, OmplSolver
 
@@ -111,3 +116,47 @@ def test_planning_keeps_every_state_within_moveits_tolerances(method, tolerances
             error = moveit_error(desired, current, parameterization)
             assert np.all(error <= tolerances + 1e-9), error
     assert np.allclose(full[0][idx], scene.q[idx])
+
+
+def test_planning_keeps_the_tcp_inside_a_position_box():
+    """MoveIt's position constraint: the tcp, measured by FK on dense samples, stays in the box."""
+    robot = panda()
+    scene = box_scene()
+    start = scene.frame_pose("tcp")
+    target = pin.SE3(start.rotation, start.translation + np.array([0.0, 0.3, -0.15]))
+    center = start.translation + np.array([0.0, 0.15, -0.05])
+    half = np.array([0.12, 0.22, 0.14])
+    region = PositionRegion("tcp", tuple(center), box=tuple(2 * half))
+    for method in ("rejection", "projection"):
+        solver = OmplSolver(OmplSettings(constraint_method=method))
+        result = solver.plan_to_pose(scene, "tcp", None, target, GROUP, 10.0, [region], rng=1)
+        assert result.success, result.comment
+        full = result.full_positions()
+        for a, b in itertools.pairwise(full):
+            for f in np.linspace(0.0, 1.0, 11):
+                tcp = robot.fk(a + f * (b - a), "tcp").translation
+                assert np.all(np.abs(tcp - center) <= half + 1e-9), tcp - center
+
+
+def test_planning_keeps_a_joint_within_its_constraint():
+    """MoveIt's joint constraint: panda_joint4 stays in [-2.45, -2.15] on every dense sample."""
+    robot = panda()
+    scene = box_scene()
+    idx = np.asarray(robot.group(GROUP).joint_indices)
+    j4 = robot.joint_index("panda_joint4")
+    goal = scene.q.copy()
+    goal[robot.joint_index("panda_joint1")] += 1.2
+    goal[j4] = -2.2
+    keep = JointRange("panda_joint4", -2.3, 0.15, 0.15)
+    result = OmplSolver().plan(scene, goal, GROUP, 10.0, [keep], rng=2)
+    assert result.success, result.comment
+    full = result.full_positions()
+    for a, b in itertools.pairwise(full):
+        for f in np.linspace(0.0, 1.0, 11):
+            assert -2.45 - 1e-9 <= (a + f * (b - a))[j4] <= -2.15 + 1e-9
+    (bound,) = bind_constraints([keep], scene, idx)
+    outside = scene.q[idx].copy()
+    outside[list(idx).index(j4)] = -1.5
+    assert bound.problem(outside) == (
+        "violates the joint constraint on 'panda_joint4': -1.5 is outside [-2.45, -2.15]"
+    )

@@ -65,7 +65,12 @@ stages:
     cost: {distance_to_reference: {reference: ready, mode: trajectory, weights: {panda_joint1: 2}}}
     path_constraints:
       orientation:
-        - {link: bottle, tolerance: [0.1, 0.1, 3.1416], rpy: [0, 0, 0]}
+        - {link: bottle, tolerance: [0.1, 0.1, 3.1416], rpy: [0, 0, 0], weight: 0.5}
+      position:
+        - {link: panda_hand, box: [1.0, 1.0, 0.6], xyz: [0.4, 0, 0.5], rpy: [0, 0, 0.2]}
+        - {link: panda_hand, target_point_offset: [0, 0, 0.1], sphere: 0.9, xyz: [0, 0, 0.4]}
+      joint:
+        - {joint: panda_joint1, position: 0, tolerance_above: 2.8, tolerance_below: 2.8}
   - alternatives: grasps
     stages:
       - compute_ik: grasp pose IK
