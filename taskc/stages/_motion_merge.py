@@ -120,7 +120,7 @@ def merge_paths(
     scene: PlanningScene,
     trajectories: Sequence[JointTrajectory],
     settings: Sequence[PlannerSettings],
-    path_constraints: Sequence[OrientationConstraint] = (),
+    path_constraints: Sequence[PathConstraintSpec] = (),
 ) -> MergedPaths:
     """Run paths of disjoint joints in parallel as one trajectory, timed and densely re-checked.
 
