@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from taskc.core.cost import CostTerm
+from taskc.spec.constraints import JointConstraint, PositionConstraint
 from taskc.spec.costs import (
     Clearance,
     Constant,
@@ -81,31 +82,76 @@ def motion(value: Direction) -> Any:
 
 
 def orientation(value: OrientationConstraint) -> Any:
-    """The solver's axis constraint for an MTC-style orientation constraint.
+    """The solver's MoveIt-exact orientation constraint for an orientation constraint spec.
 
-    MTC's tolerances about x, y and z become one cone about the link's z axis
-    (the "keep upright" case): its width is the larger of the x and y tolerances
-    and its axis the target orientation's z axis; without a target, the link's z
-    axis as it is at the start of the motion (the documented default).
+    The target orientation is ``rpy``/``quat`` in ``frame`` (the world unless
+    ``frame`` names another fixed frame; resolved when the task is compiled,
+    world frames only), or, without one, the link's orientation at the start of
+    the motion. Tolerances and parameterization pass through unchanged.
     """
-    import numpy as np
+    from taskc.solvers.constraints import OrientationTolerances
 
-    from taskc.solvers.constraints import OrientationConstraint as Cone
-
-    direction: tuple[float, float, float] | None = None
+    rotation = None
     if value.rpy is not None or value.quat is not None:
-        rotation = se3(Transform(rpy=value.rpy, quat=value.quat)).rotation
-        x, y, z = (float(v) for v in rotation @ np.array([0.0, 0.0, 1.0]))
-        direction = (x, y, z)
-    tolerance = min(max(value.tolerance[0], value.tolerance[1]), float(np.pi) - 1e-3)
-    return Cone(value.link, (0.0, 0.0, 1.0), direction, max(tolerance, 1e-6))
+        matrix = se3(Transform(rpy=value.rpy, quat=value.quat)).rotation
+        rotation = tuple(tuple(float(v) for v in row) for row in matrix)
+    x, y, z = (float(v) for v in value.tolerance)
+    return OrientationTolerances(
+        value.link,
+        rotation,
+        (x, y, z),
+        "xyz_euler_angles" if value.parameterization.startswith("xyz") else "rotation_vector",
+        float(value.weight),
+    )
+
+
+def position(value: PositionConstraint) -> Any:
+    """The solver's position region for a position constraint spec."""
+    from taskc.solvers.constraints import PositionRegion
+
+    rotation = se3(Transform(rpy=value.rpy)).rotation
+    x, y, z = (float(v) for v in value.xyz)
+    ox, oy, oz = (float(v) for v in value.target_point_offset)
+    box = None
+    if value.box is not None:
+        bx, by, bz = (float(v) for v in value.box)
+        box = (bx, by, bz)
+    return PositionRegion(
+        value.link,
+        (x, y, z),
+        (ox, oy, oz),
+        tuple(tuple(float(v) for v in row) for row in rotation),
+        box,
+        None if value.sphere is None else float(value.sphere),
+        float(value.weight),
+    )
+
+
+def joint(value: JointConstraint) -> Any:
+    """The solver's joint range for a joint constraint spec."""
+    from taskc.solvers.constraints import JointRange
+
+    return JointRange(
+        value.joint,
+        float(value.position),
+        float(value.tolerance_above),
+        float(value.tolerance_below),
+        float(value.weight),
+    )
 
 
 def constraints(value: PathConstraints | None) -> tuple[Any, ...]:
-    """Path constraints as a tuple of solver constraints."""
+    """Path constraints as a tuple of solver constraints (orientation, position, joint)."""
     if value is None:
         return ()
-    return tuple(orientation(c) for c in as_tuple(value.orientation))
+    out: list[Any] = []
+    if value.orientation is not None:
+        out += [orientation(c) for c in as_tuple(value.orientation)]
+    if value.position is not None:
+        out += [position(c) for c in as_tuple(value.position)]
+    if value.joint is not None:
+        out += [joint(c) for c in as_tuple(value.joint)]
+    return tuple(out)
 
 
 def _mode(name: str) -> Any:

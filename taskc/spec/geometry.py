@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal, Self
 from annotated_types import Len
 from pydantic import AfterValidator, BeforeValidator, Field, model_validator
 
+from taskc.spec.constraints import JointConstraints, PositionConstraints
 from taskc.spec.fields import (
     RPY,
     Name,
@@ -255,10 +256,20 @@ ik_frame keeps its current orientation.
 
 
 class OrientationConstraint(SpecModel):
-    """Keep a link's (or attached object's) orientation within tolerances, e.g. upright."""
+    """MoveIt's orientation constraint: keep a link's orientation within per-axis tolerances.
+
+    The error is the rotation from the target orientation to the link's current
+    one, expressed in the target frame as XYZ Euler angles or as a rotation
+    vector; each component's absolute value must stay within its tolerance
+    (MoveIt's ``OrientationConstraint::decide``). ``tolerance: [0.1, 0.1, 3.1416]``
+    keeps a bottle upright and lets it turn freely about its own z axis.
+    """
 
     link: Name = Field(description="The link or attached object whose orientation is kept.")
-    frame: Name = Field(default="world", description="The frame the orientation is given in.")
+    frame: Literal["world"] = Field(
+        default="world",
+        description="The frame the target orientation is given in (the world frame).",
+    )
     rpy: RPY | None = Field(
         default=None,
         description="Target orientation [roll, pitch, yaw] (rad); default: the orientation "
@@ -266,11 +277,20 @@ class OrientationConstraint(SpecModel):
     )
     quat: Quat | None = Field(default=None, description="Target orientation as [x, y, z, w].")
     tolerance: Annotated[Annotated[tuple[NonNegative, ...], Len(3, 3)], length(3, "[x, y, z]")] = (
-        Field(description="Allowed deviation about the x, y, z axes (rad).")
+        Field(
+            description="MoveIt's absolute_x/y/z_axis_tolerance: the largest absolute error "
+            "component about x, y and z (rad); π or more leaves that axis free."
+        )
     )
-    parameterization: Literal["rotation_vector", "xyz_euler_angles"] = Field(
-        default="rotation_vector",
-        description="How the deviation is measured (MoveIt's OrientationConstraint).",
+    parameterization: Literal["xyz_euler_angles", "xyz_euler", "rotation_vector"] = Field(
+        default="xyz_euler_angles",
+        description="How the error is expressed: intrinsic XYZ Euler angles (MoveIt's default; "
+        "'xyz_euler' is the same) or a rotation vector (angle times axis).",
+    )
+    weight: NonNegative = Field(
+        default=1.0,
+        description="MoveIt's relative importance of the constraint; recorded, it does not "
+        "change whether a state satisfies it.",
     )
 
     @model_validator(mode="after")
@@ -288,8 +308,26 @@ OrientationConstraints = Annotated[
 
 
 class PathConstraints(SpecModel):
-    """Constraints that hold along a whole motion (MTC ``path_constraints``)."""
+    """Constraints that hold along a whole motion (MTC ``path_constraints``, MoveIt's kinds)."""
 
-    orientation: OrientationConstraints = Field(
-        description="One orientation constraint {link, tolerance, rpy} or a list of them."
+    orientation: OrientationConstraints | None = Field(
+        default=None,
+        description="One orientation constraint {link, tolerance, rpy} or a list of them.",
     )
+    position: PositionConstraints | None = Field(
+        default=None,
+        description="One position constraint {link, box or sphere, xyz} or a list of them.",
+    )
+    joint: JointConstraints | None = Field(
+        default=None,
+        description="One joint constraint {joint, position, tolerance_above, tolerance_below} "
+        "or a list of them.",
+    )
+
+    @model_validator(mode="after")
+    def _something(self) -> Self:
+        if self.orientation is None and self.position is None and self.joint is None:
+            raise spec_error(
+                "give at least one of orientation, position or joint constraints", at=None
+            )
+        return self

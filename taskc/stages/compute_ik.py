@@ -21,7 +21,11 @@ from taskc.errors import TaskcError, unknown_name
 from taskc.robot.ik import solution_distance, solve_ik
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene, SceneError
-from taskc.solvers.constraints import OrientationConstraint, bind_constraints, constraint_problem
+from taskc.solvers.constraints import (
+    PathConstraintSpec,
+    bind_constraints,
+    constraint_problem,
+)
 from taskc.solvers.frames import resolve_frame
 from taskc.spec.stages.wrappers import ComputeIKSpec
 from taskc.stages._gen_common import (
@@ -161,7 +165,7 @@ class ComputeIK(Wrapper):
         min_solution_distance: float = ComputeIKSpec.default("min_solution_distance"),
         ignore_collisions: bool = ComputeIKSpec.default("ignore_collisions"),
         default_pose: StateSpec | None = None,
-        constraints: Sequence[OrientationConstraint] | OrientationConstraint | None = None,
+        constraints: Sequence[PathConstraintSpec] | PathConstraintSpec | None = None,
         target_pose: FramePose | pin.SE3 | None = None,
         max_ik_attempts: int = IK_ATTEMPTS,
         timeout: float | None = None,
@@ -219,9 +223,7 @@ class ComputeIK(Wrapper):
         if constraints is not None:
             p.set(
                 "constraints",
-                (constraints,)
-                if isinstance(constraints, OrientationConstraint)
-                else tuple(constraints),
+                (constraints,) if not isinstance(constraints, Sequence) else tuple(constraints),
             )
         p.set("min_solution_distance", min_solution_distance)
         p.set("ignore_collisions", ignore_collisions)
