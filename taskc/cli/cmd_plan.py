@@ -7,13 +7,14 @@ import signal
 import sys
 import threading
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from types import FrameType
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from taskc.cli.common import RootOption, echo
+from taskc.cli.common import PARAM_HELP, RootOption, echo, parse_params
 
 if TYPE_CHECKING:
     from taskc.compiler.build import CompiledTask
@@ -53,6 +54,14 @@ def out_dir_problem(out: Path) -> str | None:
     except OSError as exc:
         return f"cannot write to '{out}': {exc.strerror or exc}"
     return None
+
+
+@dataclass(frozen=True)
+class Params:
+    """The ``--param`` values and where each was given."""
+
+    values: dict[str, object]
+    origins: dict[str, str]
 
 
 def _err(message: str) -> None:
@@ -95,11 +104,11 @@ class _Interrupt:
             self._installed = False
 
 
-def _validate(file: Path, root: Path | None = None) -> None:
+def _validate(file: Path, params: Params, root: Path | None = None) -> None:
     """Print every diagnostic of ``file``; exit 1 when one is an error."""
     from taskc.compiler.validation import validate_task_file
 
-    diagnostics = validate_task_file(file, root=root)
+    diagnostics = validate_task_file(file, root=root, params=params.values, origins=params.origins)
     for d in diagnostics:
         _err(str(d))
     errors = sum(1 for d in diagnostics if d.severity == "error")
@@ -108,7 +117,9 @@ def _validate(file: Path, root: Path | None = None) -> None:
         raise typer.Exit(EXIT_INVALID)
 
 
-def _compile(file: Path, seed: int | None, root: Path | None = None) -> CompiledTask:
+def _compile(
+    file: Path, seed: int | None, params: Params, root: Path | None = None
+) -> CompiledTask:
     """Load and compile ``file``; an error the validation did not catch still exits 1."""
     from taskc.cli.common import report
     from taskc.compiler.build import compile_task
@@ -116,7 +127,8 @@ def _compile(file: Path, seed: int | None, root: Path | None = None) -> Compiled
     from taskc.spec import load_task
 
     try:
-        return compile_task(load_task(file, root=root), seed=seed)
+        loaded = load_task(file, root=root, params=params.values, origins=params.origins)
+        return compile_task(loaded, seed=seed)
     except TaskcError as error:
         report(error)
         raise typer.Exit(EXIT_INVALID) from None
@@ -269,6 +281,9 @@ def plan(
         bool, typer.Option("--view", help="Open the rerun viewer on plan.rrd when done.")
     ] = False,
     root: RootOption = None,
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
+    ] = None,
 ) -> None:
     """Plan a task and write solution.json (and the plan.rrd recording).
 
@@ -278,8 +293,20 @@ def plan(
     when no solution was found (the failing stage is explained), 1 for invalid
     input, 130 when interrupted.
     """
+    values, origins = parse_params(param)
+    params = Params(values, origins)
     try:
-        _run(file, max_solutions, timeout, seed, out, record=not no_record, view=view, root=root)
+        _run(
+            file,
+            max_solutions,
+            timeout,
+            seed,
+            out,
+            params,
+            record=not no_record,
+            view=view,
+            root=root,
+        )
     except KeyboardInterrupt:
         _err("interrupted")
         raise typer.Exit(EXIT_INTERRUPTED) from None
@@ -291,6 +318,7 @@ def _run(
     timeout: float | None,
     seed: int | None,
     out: Path | None,
+    params: Params,
     *,
     record: bool,
     view: bool,
@@ -299,14 +327,15 @@ def _run(
     """The command: validate, check --out, compile, plan, write, report; exits with the code."""
     from taskc.spec import load_task
 
-    _validate(file, root)
-    spec = load_task(file, root=root).spec  # valid: the validation loaded it already
+    _validate(file, params, root)
+    # valid: the validation loaded it already
+    spec = load_task(file, root=root, params=params.values, origins=params.origins).spec
     target = out if out is not None else Path("taskc-out") / slug(spec.task)
     problem = out_dir_problem(target)
     if problem is not None:
         _err(f"error: --out: {problem}; nothing planned")
         raise typer.Exit(EXIT_INVALID)
-    compiled = _compile(file, seed, root)
+    compiled = _compile(file, seed, params, root)
     limit = spec.max_solutions if max_solutions is None else max_solutions
     budget = spec.timeout if timeout is None else timeout
     outcome, interrupts = _plan(compiled.task, limit, budget)

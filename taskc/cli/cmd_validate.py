@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import RootOption, echo
+from taskc.cli.common import PARAM_HELP, RootOption, echo, parse_params
 
 
 def validate(
@@ -20,6 +20,9 @@ def validate(
         ),
     ] = False,
     root: RootOption = None,
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
+    ] = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
@@ -28,9 +31,10 @@ def validate(
     """
     from taskc.compiler.validation import validate_task_file
 
+    params, origins = parse_params(param)
     diagnostics = []
     for file in files:
-        diagnostics.extend(validate_task_file(file, root=root))
+        diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
         echo(json.dumps([d.to_dict() for d in diagnostics], indent=2))

@@ -61,3 +61,28 @@ def guarded(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(error.exit_code) from None
 
     return wrapper
+
+
+PARAM_HELP = (
+    "Set a task parameter: NAME=VALUE, VALUE read as YAML (e.g. object_x=0.45 or "
+    "'pose={xyz: [0.5, 0, 0.1]}'); repeatable."
+)
+
+
+def parse_params(assignments: list[str] | None) -> tuple[dict[str, object], dict[str, str]]:
+    """The ``--param NAME=VALUE`` options as values and origins; a bad one exits 1.
+
+    Returns:
+        The values by name, and where each came from (``given by --param NAME``).
+    """
+    from taskc.spec.parameters import parse_assignment
+
+    values: dict[str, object] = {}
+    for text in assignments or []:
+        try:
+            name, value = parse_assignment(text)
+        except ValueError as exc:
+            print(f"error: --param {exc}", file=sys.stderr)
+            raise typer.Exit(1) from None
+        values[name] = value
+    return values, {name: f"given by --param {name}" for name in values}

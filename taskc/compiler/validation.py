@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 
 from taskc.errors import Diagnostic
-from taskc.spec.validate import Check, registered_checks, validate_file
+from taskc.spec.validate import Check, Params, registered_checks, validate_file
 
 
 def all_checks() -> list[Check]:
@@ -22,6 +23,8 @@ def validate_task_file(
     text: str | None = None,
     *,
     root: str | os.PathLike[str] | None = None,
+    params: Params | None = None,
+    origins: Mapping[str, str] | None = None,
 ) -> list[Diagnostic]:
     """Every problem of a task file, as ``taskc validate`` reports them, in file order.
 
@@ -29,8 +32,10 @@ def validate_task_file(
         path: The task file.
         text: Its content, when it is not read from disk.
         root: The directory includes must stay in (default: the task file's directory).
+        params: Parameter values replacing the defaults of its ``parameters:``.
+        origins: Where each of ``params`` comes from, for messages.
 
     Returns:
         The diagnostics; no error means the file is valid and compiles.
     """
-    return validate_file(path, text, checks=all_checks(), root=root)
+    return validate_file(path, text, checks=all_checks(), root=root, params=params, origins=origins)

@@ -116,6 +116,12 @@ class TaskSpec(SpecModel):
         default_factory=dict,
         description="Named planner instances, shared by the stages that name them.",
     )
+    parameters: dict[Name, Any] = Field(
+        default_factory=dict,
+        description="Task parameters and their defaults; a value written exactly '$NAME' is "
+        "replaced by the parameter's value ('$$' for a literal '$'); a parameter's type is "
+        "its default's. Set them with 'taskc plan --param NAME=VALUE' or a sweep.",
+    )
     templates: dict[Name, Stage] = Field(
         default_factory=dict,
         description="Reusable stages (usually a serial container), used as '- use: NAME'; "

@@ -11,8 +11,8 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 import os
-from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Any
 
 from pydantic import ValidationError
@@ -20,6 +20,7 @@ from pydantic import ValidationError
 from taskc.errors import ConfigError, Diagnostic, Severity
 from taskc.spec.diagnostics import from_validation_error, sort_diagnostics
 from taskc.spec.loader import load_yaml
+from taskc.spec.parameters import Substitution, apply_parameters
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
 from taskc.spec.task import _MODULE_PATH, TaskSpec, assign_paths
 
@@ -33,12 +34,16 @@ class LoadedTask:
         marks: Where every node of the file (and its includes) is written.
         file: The path as the user gave it.
         root: The directory includes (and a robot config given as a path) must stay in.
+        parameters: The value of every task parameter (default or override).
+        substitution: How ``$name`` references were replaced (for locating errors).
     """
 
     spec: TaskSpec
     marks: SourceMap
     file: str
     root: str = ""
+    parameters: Mapping[str, Any] = field(default_factory=dict)
+    substitution: Substitution | None = field(default=None, compare=False, repr=False)
 
     @property
     def directory(self) -> str:
@@ -176,23 +181,42 @@ def check_schema(
     return assign_paths(spec), []
 
 
+Params = Mapping[str, Any]
+"""Values of task parameters that replace their defaults, by name."""
+
+
+def _has_error(diagnostics: Iterable[Diagnostic]) -> bool:
+    return any(d.severity == "error" for d in diagnostics)
+
+
 def _load(
-    path: str | os.PathLike[str], text: str | None, root: str | os.PathLike[str] | None
+    path: str | os.PathLike[str],
+    text: str | None,
+    root: str | os.PathLike[str] | None,
+    params: Params | None = None,
+    origins: Mapping[str, str] | None = None,
 ) -> tuple[LoadedTask | None, list[Diagnostic]]:
     document = load_yaml(path, text, root=root)
     diagnostics = list(document.diagnostics)
     if not document.ok:
         return None, sort_diagnostics(diagnostics)
+    substitution = apply_parameters(document.data, document.marks, params, origins=origins)
+    diagnostics += substitution.diagnostics
+    if _has_error(diagnostics):
+        return None, sort_diagnostics(diagnostics)
     diagnostics += [
         Diagnostic(document.file, 1, 1, "", message) for message in load_entry_point_plugins()
     ]
-    diagnostics += _load_plugins(document.data, document.marks)
-    spec, found = check_schema(document.data, document.marks, document.file)
-    diagnostics += found
-    if spec is None or any(d.severity == "error" for d in diagnostics):
+    diagnostics += _load_plugins(substitution.data, document.marks)
+    spec, found = check_schema(substitution.data, document.marks, document.file)
+    diagnostics += [substitution.note(d) for d in found]
+    if spec is None or _has_error(diagnostics):
         return None, sort_diagnostics(diagnostics)
     top = os.fspath(root) if root is not None else (os.path.dirname(document.file) or ".")
-    return LoadedTask(spec, document.marks, document.file, top), sort_diagnostics(diagnostics)
+    loaded = LoadedTask(
+        spec, document.marks, document.file, top, dict(substitution.values), substitution
+    )
+    return loaded, sort_diagnostics(diagnostics)
 
 
 def load_task(
@@ -200,6 +224,8 @@ def load_task(
     text: str | None = None,
     *,
     root: str | os.PathLike[str] | None = None,
+    params: Params | None = None,
+    origins: Mapping[str, str] | None = None,
 ) -> LoadedTask:
     """Load a task file and validate it against the schema (no semantic checks).
 
@@ -207,6 +233,9 @@ def load_task(
         path: The task file.
         text: Its content, when it is not read from disk.
         root: The directory includes must stay in (default: the task file's directory).
+        params: Parameter values replacing the defaults of its ``parameters:``.
+        origins: Where each of ``params`` comes from, for messages (e.g.
+            ``"given by --param object_x"``).
 
     Returns:
         The loaded task.
@@ -214,7 +243,7 @@ def load_task(
     Raises:
         ConfigError: With every diagnostic found, if the file is not schema-valid.
     """
-    task, diagnostics = _load(path, text, root)
+    task, diagnostics = _load(path, text, root, params, origins)
     if task is None:
         raise ConfigError(diagnostics)
     return task
@@ -226,24 +255,30 @@ def validate_file(
     *,
     checks: Sequence[Check] | None = None,
     root: str | os.PathLike[str] | None = None,
+    params: Params | None = None,
+    origins: Mapping[str, str] | None = None,
 ) -> list[Diagnostic]:
-    """Every problem of a task file: YAML, schema, then the semantic checks.
+    """Every problem of a task file: YAML, parameters, schema, then the semantic checks.
 
     Semantic checks run only on a schema-valid file; all of them run, and all
-    their diagnostics are returned together.
+    their diagnostics are returned together. A diagnostic about a value that
+    came from a parameter names the parameter and where its value was given.
 
     Args:
         path: The task file.
         text: Its content, when it is not read from disk.
         checks: The semantic checks to run (default: the registered ones).
         root: The directory includes must stay in (default: the task file's directory).
+        params: Parameter values replacing the defaults of its ``parameters:``.
+        origins: Where each of ``params`` comes from, for messages.
 
     Returns:
         The diagnostics in file order; no error means the file is valid.
     """
-    task, diagnostics = _load(path, text, root)
+    task, diagnostics = _load(path, text, root, params, origins)
     if task is None:
         return diagnostics
+    note = task.substitution.note if task.substitution is not None else (lambda d: d)
     for check in registered_checks() if checks is None else checks:
-        diagnostics.extend(check(task))
+        diagnostics.extend(note(d) for d in check(task))
     return sort_diagnostics(diagnostics)
