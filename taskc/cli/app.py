@@ -31,6 +31,10 @@ def _register() -> None:
 
     app.command("plan")(cmd_plan.plan)
 
+    from taskc.cli import cmd_batch
+
+    app.command("batch")(cmd_batch.batch)
+
     from taskc.cli import cmd_inspect, cmd_view
 
     app.command("view")(cmd_view.view)

@@ -1,0 +1,188 @@
+"""Planning one variant: the single seam between batch planning and the planning pipeline.
+
+:func:`plan_variant` validates, compiles and plans one task with its parameter
+values, writes ``solution.json`` (and ``plan.rrd``) and returns the outcome as
+a results row. It is the only function of :mod:`taskc.batch` that touches the
+planning internals, so moving to the public API is a change to this module only.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+SOLUTION_FILE = "solution.json"
+RECORDING_FILE = "plan.rrd"
+
+
+@dataclass
+class WorkerState:
+    """What one worker process has done: for the rows' ``worker`` field.
+
+    The robot models are kept (not just counted), so a rebuilt robot is always
+    a new object and ``robot_loads`` counts every model this process built.
+    """
+
+    variants: int = 0
+    robots: list[Any] = field(default_factory=list)
+
+    def saw(self, robot: Any) -> None:
+        """Note the robot a variant was planned with."""
+        if not any(robot is known for known in self.robots):
+            self.robots.append(robot)
+
+    def info(self) -> dict[str, Any]:
+        """``{host, pid, variants, robot_loads}`` of this process."""
+        return {
+            "host": socket.gethostname(),
+            "pid": os.getpid(),
+            "variants": self.variants,
+            "robot_loads": len(self.robots),
+        }
+
+
+WORKER = WorkerState()
+"""This process's worker state."""
+
+
+def preload(task_path: str | os.PathLike[str]) -> None:
+    """Load the task's robot (with default parameters) and the planning modules, once.
+
+    Called when a worker starts, so that its first variant plans as fast as the
+    others; the robot stays cached for the worker's life.
+    """
+    from taskc.compiler.robot_names import config_path
+    from taskc.errors import TaskcError
+    from taskc.robot import load_robot
+    from taskc.spec import load_task
+
+    try:
+        loaded = load_task(task_path)
+        load_robot(config_path(loaded.spec.robot, loaded.directory or "."))
+    except TaskcError:
+        return  # each variant reports its own problem
+    from taskc.timing.toppra_timing import preload as preload_toppra
+
+    preload_toppra()
+
+
+def first_failure(stages: Any) -> tuple[str, str] | None:
+    """The first stage without a solution that failed, and its first failure comment."""
+    for stage in stages:
+        if stage.num_solutions == 0 and stage.num_failures > 0:
+            comment = next((f.comment for f in stage.failures if f.comment), "")
+            return stage.relative_path, comment
+    return None
+
+
+def plan_variant(
+    task_path: str | os.PathLike[str],
+    params: Mapping[str, Any],
+    seed: int,
+    max_solutions: int | None,
+    timeout: float | None,
+    record: bool,
+    out_dir: str | os.PathLike[str],
+    *,
+    origins: Mapping[str, str] | None = None,
+    reference_dir: str | os.PathLike[str] | None = None,
+) -> dict[str, Any]:
+    """Plan one variant and write its files into ``out_dir``.
+
+    Args:
+        task_path: The task file.
+        params: The variant's parameter values.
+        seed: Its planning seed.
+        max_solutions: Solutions to find (None: the task file's; 0: all).
+        timeout: Planning time limit in s (None: the task file's).
+        record: Also write ``plan.rrd``.
+        out_dir: Where to write ``solution.json`` (and ``plan.rrd``); it exists.
+        origins: Where each parameter value is given, for error messages.
+        reference_dir: The directory the files will finally live in (paths in
+            the solution file are relative to it); default ``out_dir``.
+
+    Returns:
+        The outcome: ``status`` (``solved``, ``no_solution`` or, for an invalid
+        variant, ``error``), ``solutions``, ``best_cost``, ``planning_time_s``,
+        ``failing_stage``, ``failure_comment``, ``error``.
+
+    Raises:
+        Exception: Whatever planning raised unexpectedly (the caller retries).
+    """
+    from taskc.compiler.build import compile_task
+    from taskc.compiler.validation import validate_task_file
+    from taskc.errors import InitError, TaskcError
+    from taskc.record.export import export_solutions, robot_reference
+    from taskc.record.solution_file import write_solution_file
+    from taskc.spec import load_task
+
+    row: dict[str, Any] = {
+        "status": "error",
+        "solutions": 0,
+        "best_cost": None,
+        "planning_time_s": None,
+        "failing_stage": None,
+        "failure_comment": None,
+        "error": None,
+    }
+    diagnostics = validate_task_file(task_path, params=params, origins=origins)
+    errors = [d for d in diagnostics if d.severity == "error"]
+    if errors:
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        row["error"] = f"invalid variant: {errors[0]}{more}"
+        return row
+    try:
+        loaded = load_task(task_path, params=params, origins=origins)
+        compiled = compile_task(loaded, seed=seed)
+    except TaskcError as error:
+        row["error"] = f"invalid variant: {error}"
+        return row
+    WORKER.saw(compiled.robot)
+    spec = loaded.spec
+    limit = spec.max_solutions if max_solutions is None else max_solutions
+    budget = spec.timeout if timeout is None else timeout
+    task = compiled.task
+    try:
+        task.plan(limit, budget)
+    except InitError as error:
+        row["error"] = f"invalid variant: {error}"
+        return row
+    out = Path(out_dir)
+    document = export_solutions(
+        task,
+        compiled.robot,
+        compiled.start_scene,
+        task_name=task.name,
+        seed=task.seed,
+        robot_ref=robot_reference(compiled.robot, reference_dir or out),
+        max_solutions=limit or None,
+        planning_time_s=task.planning_time,
+    )
+    write_solution_file(out / SOLUTION_FILE, document)
+    if record:
+        from taskc.record.rerun_recorder import record_plan
+
+        record_plan(
+            out / RECORDING_FILE,
+            robot=compiled.robot,
+            start_scene=compiled.start_scene,
+            task=task,
+            planning_time_s=task.planning_time,
+        )
+    row["planning_time_s"] = round(task.planning_time, 4)
+    row["solutions"] = min(task.num_solutions, limit) if limit else task.num_solutions
+    if task.num_solutions:
+        row["status"] = "solved"
+        row["best_cost"] = float(task.solutions[0].cost)
+        return row
+    row["status"] = "no_solution"
+    failure = first_failure(task.root.iter_stages())
+    if failure is not None:
+        row["failing_stage"], row["failure_comment"] = failure
+    elif budget is not None:
+        row["failure_comment"] = f"no stage failed within the timeout of {budget:g} s"
+    return row
