@@ -38,7 +38,7 @@ from pydantic import (
 from taskc.core.seeding import derive_rng
 from taskc.errors import ConfigError, Diagnostic, unknown_name
 from taskc.spec.diagnostics import from_validation_error, sort_diagnostics
-from taskc.spec.fields import SpecModel
+from taskc.spec.fields import SpecModel, spec_error
 from taskc.spec.loader import load_yaml
 from taskc.spec.parameters import Parameter, declared_parameters
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
@@ -56,7 +56,7 @@ class Uniform(SpecModel):
     def _ordered(self) -> Uniform:
         low, high = self.uniform
         if not low < high:
-            raise ValueError(f"uniform needs low < high, got [{low:g}, {high:g}]")
+            raise spec_error(f"uniform needs low < high, got [{low:g}, {high:g}]")
         return self
 
 
@@ -106,7 +106,7 @@ class SweepSpec(SpecModel):
         given = [name for name in FORMS if getattr(self, name) is not None]
         if len(given) != 1:
             found = ", ".join(given) if given else "none"
-            raise ValueError(
+            raise spec_error(
                 "a sweep gives its variants in exactly one of grid, random, variants "
                 f"(found: {found})"
             )

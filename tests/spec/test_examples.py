@@ -7,10 +7,10 @@ import math
 from pathlib import Path
 
 import pytest
-import yaml
 
-from taskc.spec import load_task, validate_file
+from taskc.spec import load_task, load_yaml, validate_file
 from taskc.spec.geometry import IkFrameSpec, distance_bounds
+from taskc.spec.parameters import apply_parameters
 from taskc.spec.stages.base import ContainerSpec, WrapperSpec
 from taskc.spec.stages.generators import GenerateGraspPoseSpec, GeneratePlacePoseSpec
 from taskc.spec.stages.motion import ConnectSpec, MoveRelativeSpec, MoveToSpec
@@ -31,7 +31,9 @@ def test_bundled_tasks_are_schema_valid(path: Path) -> None:
 def test_bundled_tasks_match_the_json_schema(path: Path) -> None:
     jsonschema = pytest.importorskip("jsonschema")
     schema = json.loads((ROOT / "schemas" / "task.schema.json").read_text(encoding="utf-8"))
-    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    document = load_yaml(path)
+    # the schema describes a task after its $parameters are replaced by their defaults
+    data = apply_parameters(document.data, document.marks).data
     errors = [e.message for e in jsonschema.Draft202012Validator(schema).iter_errors(data)]
     assert errors == []
 
