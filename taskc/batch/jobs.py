@@ -90,7 +90,7 @@ def run_job(job: Job) -> Attempt:
     except Exception as exc:
         row, files = None, {}
         last = traceback.format_exception_only(type(exc), exc)[-1].strip()
-        failure = f"raised {last}"
+        failure = f"planning raised {last}"
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     WORKER.variants += 1

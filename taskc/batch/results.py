@@ -5,7 +5,8 @@ the variant's files are in place, so an interrupted batch never leaves half a
 result: a variant is *complete* when its row is there and, unless its status is
 ``error``, its ``solution.json`` is a readable solution file of the row's seed
 (and, for a batch with ``--record``, its ``plan.rrd`` exists). When an id has
-several rows (a variant planned again), the last one holds.
+several rows (a variant planned again), the last one holds. A run that
+finishes rewrites the file with one row per variant, in sweep order.
 """
 
 from __future__ import annotations
@@ -79,13 +80,20 @@ def append_row(out: Path, row: Mapping[str, Any]) -> None:
         os.close(fd)
 
 
-def line_count(out: Path) -> int:
-    """How many non-empty lines ``out/results.jsonl`` has."""
+def line_ids(out: Path) -> list[object]:
+    """The ``id`` of every line of ``out/results.jsonl``, in file order (None: unreadable)."""
     try:
         text = (out / RESULTS_FILE).read_text(encoding="utf-8")
     except FileNotFoundError:
-        return 0
-    return sum(1 for line in text.splitlines() if line.strip())
+        return []
+    ids: list[object] = []
+    for line in text.splitlines():
+        try:
+            row = json.loads(line)
+        except ValueError:
+            row = None
+        ids.append(row.get("id") if isinstance(row, dict) else None)
+    return ids
 
 
 def rewrite_rows(out: Path, rows: list[dict[str, Any]]) -> None:

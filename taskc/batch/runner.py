@@ -33,7 +33,7 @@ from taskc.batch.results import (
     BatchResult,
     append_row,
     is_complete,
-    line_count,
+    line_ids,
     read_rows,
     rewrite_rows,
     write_files,
@@ -208,8 +208,8 @@ def batch(
     started = time.monotonic()
     interrupted = runner.run(executor, queue, str(loaded.task)) if todo else False
     ordered = [rows[v.id] for v in loaded.variants if v.id in rows]
-    if not interrupted and line_count(target) != len(ordered):
-        rewrite_rows(target, ordered)  # one line per variant again
+    if not interrupted and line_ids(target) != [r["id"] for r in ordered]:
+        rewrite_rows(target, ordered)  # one line per variant, in sweep order
     return BatchResult(
         out=target,
         rows=ordered,
@@ -269,7 +269,10 @@ class _Run:
         if attempt.failure is not None:
             self.failures.setdefault(job.variant.id, []).append(attempt.failure)
             if job.attempt < MAX_ATTEMPTS:
-                message = f"variant {job.variant.id}: attempt {job.attempt} {attempt.failure}"
+                message = (
+                    f"variant {job.variant.id}: attempt {job.attempt} failed ({attempt.failure}); "
+                    "retrying in a fresh worker"
+                )
                 self.emit(Event("retry", self.tally, job=job, message=message))
                 return dataclasses.replace(job, attempt=job.attempt + 1)
         row = _row(job.variant, attempt, self.failures.get(job.variant.id, []))
@@ -287,7 +290,7 @@ def _row(variant: Variant, attempt: Attempt, failures: list[str]) -> dict[str, A
     if attempt.row is not None:
         row.update(attempt.row)
     else:
-        said = "; ".join(f"attempt {i + 1} {text}" for i, text in enumerate(failures))
+        said = "; ".join(f"attempt {i + 1}: {text}" for i, text in enumerate(failures))
         row.update(status="error", solutions=0, error=said)
     row["attempts"] = attempt.job.attempt
     row["duration_s"] = round(attempt.duration_s, 3)

@@ -58,7 +58,10 @@ def test_a_variant_seed_depends_on_the_sweep_seed_and_index_only() -> None:
 
 
 def test_random_variants_are_seeded_and_stable_when_count_grows(folder: Path) -> None:
-    body = "random:\n  count: {n}\n  pillar_x: {{uniform: [0.1, 0.2]}}\n  goal: {{choice: [side, bent]}}\n"
+    body = (
+        "random:\n  count: {n}\n  pillar_x: {{uniform: [0.1, 0.2]}}\n"
+        "  goal: {{choice: [side, bent]}}\n"
+    )
     five = load_sweep(sweep(folder, body.format(n=5))).variants
     eight = load_sweep(sweep(folder, body.format(n=8))).variants
     assert [v.parameters for v in eight[:5]] == [v.parameters for v in five]
