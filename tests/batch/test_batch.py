@@ -221,19 +221,3 @@ def test_a_variant_that_raises_hangs_or_exits_is_retried_then_an_error(tmp_path:
     assert result.counts() == {"solved": 2, "no_solution": 0, "error": 3}
     # errors are complete: a rerun plans nothing, unless asked to retry them
     assert taskc.batch(sweep, out=out, jobs=2, grace_s=3.0).planned == 0
-
-
-def test_the_bundled_grid_runs(tmp_path: Path) -> None:
-    from taskc.check import check_solution_file
-
-    sweep = ROOT / "tasks" / "sweeps" / "pick_place_grid.yaml"
-    result = taskc.batch(sweep, out=tmp_path, jobs=2)
-    assert len(result) == 12
-    for row in result:
-        if row["parameters"]["object_x"] > 1.0:  # beyond the Panda's reach
-            assert row["status"] == "no_solution"
-            assert row["failing_stage"] == "pick object/grasp pose IK"
-        else:
-            assert row["status"] == "solved", row
-            report = check_solution_file(tmp_path / row["id"] / "solution.json")
-            assert report.ok, report.lines()

@@ -110,3 +110,19 @@ def test_exactly_one_form_and_an_existing_task(folder: Path) -> None:
         f"{missing}:1:7: error: task: no such task file: 'nope.yaml' (looked for "
         f"'{folder / 'nope.yaml'}', relative to the sweep)"
     ]
+
+
+def test_taskc_batch_refuses_an_invalid_sweep_before_planning(folder: Path) -> None:
+    from typer.testing import CliRunner
+
+    from taskc.cli.app import app
+
+    path = sweep(folder, "grid:\n  pillar_x: [0.1, abc]\n")
+    out = folder / "out"
+    result = CliRunner().invoke(app, ["batch", str(path), "--out", str(out)])
+    assert result.exit_code == 1
+    assert (
+        f"{path}:4:19: error: grid.pillar_x[1]: parameter 'pillar_x': expected a number (the "
+        f"type of the default 0.15 at {folder / 'task.yaml'}:3:13), got 'abc'"
+    ) in result.output
+    assert not out.exists()
