@@ -27,6 +27,9 @@ from taskc.batch.executor import Executor, died_message
 from taskc.batch.jobs import Attempt, Job
 from taskc.errors import TaskcError
 
+THREAD_LIMITS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+"""Thread pools of numerical libraries, held to one thread per worker (as Ray does)."""
+
 MAX_START_FAILURES = 3
 """Workers that may die before taking their first job, in a row, before the batch stops."""
 
@@ -51,16 +54,25 @@ def _worker_main(conn: Connection, task: str) -> None:
 
 
 @contextlib.contextmanager
-def _sigint_ignored() -> Iterator[None]:
-    """Ignore SIGINT while a child starts, so it inherits the ignored disposition."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+def _child_settings() -> Iterator[None]:
+    """While a child starts: SIGINT ignored and one-thread numerics, which it inherits.
+
+    The parallelism of a batch is its processes; a numerical thread pool per
+    worker would only make the workers compete for the same cores.
+    """
+    saved = {name: os.environ.get(name) for name in THREAD_LIMITS}
+    for name in THREAD_LIMITS:
+        os.environ.setdefault(name, "1")
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        if main:
+            signal.signal(signal.SIGINT, previous)
+        for name, value in saved.items():
+            if value is None:
+                os.environ.pop(name, None)
 
 
 @dataclass
@@ -90,7 +102,7 @@ class LocalExecutor(Executor):
         process = self.context.Process(
             target=_worker_main, args=(child, self.task), name="taskc-batch-worker", daemon=True
         )
-        with _sigint_ignored():
+        with _child_settings():
             process.start()
         child.close()
         return _Worker(process, parent)
