@@ -19,6 +19,8 @@ class MisbehaveSpec(NoOpSpec):
     """Passes the state through, or misbehaves as ``mode`` says (tests only)."""
 
     TYPE: ClassVar[str] = "misbehave"
+    ROLE: ClassVar[str] = "propagator"
+    ENGINE: ClassVar[str | None] = "tests.batch.misbehave_stage:Misbehave"
     name: str = Field(alias="misbehave", description=NAME_DESCRIPTION)
     mode: Literal["ok", "raise", "hang", "exit"] = Field(
         default="ok", description="ok, raise an exception, hang for an hour, or exit the process."
@@ -44,12 +46,11 @@ class Misbehave(NoOp):
 
 
 if "misbehave" not in registry.type_names():
-    registry.register(
-        registry.StageType(
-            "misbehave",
-            MisbehaveSpec,
-            "propagator",
-            "tests.batch.misbehave_stage:Misbehave",
-            builtin=False,
+    if hasattr(registry.StageType, "of"):  # a spec class that declares TYPE, ROLE, ENGINE
+        registry.register(MisbehaveSpec)  # type: ignore[arg-type]
+    else:
+        registry.register(
+            registry.StageType(
+                "misbehave", MisbehaveSpec, "propagator", MisbehaveSpec.ENGINE, builtin=False
+            )
         )
-    )

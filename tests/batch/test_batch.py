@@ -203,7 +203,15 @@ def test_an_interrupted_batch_resumes_with_the_same_command(tmp_path: Path) -> N
 def test_a_variant_that_raises_hangs_or_exits_is_retried_then_an_error(tmp_path: Path) -> None:
     out = tmp_path / "out"
     sweep = TASKS / "misbehave_sweep.yaml"
-    result = taskc.batch(sweep, out=out, jobs=2, grace_s=3.0)
+    try:  # the driver validates the task, which imports its plugin here too
+        result = taskc.batch(sweep, out=out, jobs=2, grace_s=3.0)
+        again = taskc.batch(sweep, out=out, jobs=2, grace_s=3.0)
+    finally:
+        from taskc.spec import registry
+
+        if "misbehave" in registry.type_names():
+            registry.unregister("misbehave")
+        sys.modules.pop("tests.batch.misbehave_stage", None)
     rows = {r["id"]: r for r in lines(out)}
     assert {i: (r["status"], r["attempts"]) for i, r in rows.items()} == {
         "0": ("solved", 1),
@@ -219,5 +227,24 @@ def test_a_variant_that_raises_hangs_or_exits_is_retried_then_an_error(tmp_path:
     died = "its worker process died (exit code 7)"
     assert rows["3"]["error"] == f"attempt 1: {died}; attempt 2: {died}"
     assert result.counts() == {"solved": 2, "no_solution": 0, "error": 3}
-    # errors are complete: a rerun plans nothing, unless asked to retry them
-    assert taskc.batch(sweep, out=out, jobs=2, grace_s=3.0).planned == 0
+    assert again.planned == 0  # errors are complete: a rerun plans nothing
+
+
+def test_record_writes_a_recording_per_variant_and_counts_for_completeness(
+    tmp_path: Path,
+) -> None:
+    sweep = tmp_path / "sweep.yaml"
+    sweep.write_text(
+        f"task: {TASKS / 'sampled_param.yaml'}\nmax_solutions: 1\ntimeout: 10\n"
+        "grid: {goal: [side, bent]}\n",
+        encoding="utf-8",
+    )
+    out = tmp_path / "out"
+    first = taskc.batch(sweep, out=out, jobs=1)
+    assert first.planned == 2 and not list(out.rglob("plan.rrd"))
+    recorded = taskc.batch(sweep, out=out, jobs=1, record=True)  # no recordings yet: plan again
+    assert (recorded.planned, recorded.skipped) == (2, 0)
+    for i in ("0", "1"):
+        data = (out / i / "plan.rrd").read_bytes()
+        assert data[:4] == b"RRF2"  # a rerun recording
+    assert taskc.batch(sweep, out=out, jobs=1, record=True).planned == 0
