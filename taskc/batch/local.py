@@ -180,7 +180,9 @@ class LocalExecutor(Executor):
             if self.start_failures >= MAX_START_FAILURES:
                 raise TaskcError(
                     f"worker processes cannot start: {MAX_START_FAILURES} in a row died "
-                    f"before planning anything ({message.removeprefix('its ')})"
+                    f"before planning anything ({message.removeprefix('its ')}); a script "
+                    "that calls taskc.batch must do so under 'if __name__ == \"__main__\":' "
+                    "(workers are started with spawn and import the script)"
                 )
         if not started:  # the job never ran: give it to the fresh worker
             fresh.job = job

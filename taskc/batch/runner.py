@@ -204,9 +204,13 @@ def batch(
 
         executor = LocalExecutor(workers, None, runner.started)
     executor.limit_s = effective + grace_s if effective is not None else None
-    queue = deque(Job(v, str(loaded.task), limit, budget, record, str(target / v.id)) for v in todo)
+    # absolute paths: a Ray worker may run in another directory, or on another machine
+    task_file = str(loaded.task.resolve())
+    queue = deque(
+        Job(v, task_file, limit, budget, record, str(target.resolve() / v.id)) for v in todo
+    )
     started = time.monotonic()
-    interrupted = runner.run(executor, queue, str(loaded.task)) if todo else False
+    interrupted = runner.run(executor, queue, task_file) if todo else False
     ordered = [rows[v.id] for v in loaded.variants if v.id in rows]
     if not interrupted and line_ids(target) != [r["id"] for r in ordered]:
         rewrite_rows(target, ordered)  # one line per variant, in sweep order

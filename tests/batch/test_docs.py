@@ -69,7 +69,7 @@ def test_the_bundled_grid_is_the_documented_one() -> None:
 def test_the_python_example_runs(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     shutil.copytree(ROOT / "tasks", tmp_path / "tasks")
     monkeypatch.chdir(tmp_path)
-    namespace: dict[str, object] = {}
+    namespace: dict[str, object] = {"__name__": "__main__"}
     exec(blocks("python")[0], namespace)
     result = namespace["result"]
     counts = result.counts()  # type: ignore[attr-defined]
