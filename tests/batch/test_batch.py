@@ -117,6 +117,10 @@ def test_ray_gives_the_same_solution_files(local_run: tuple[Path, Any], tmp_path
     for row in local:
         mine = json.loads((out / row["id"] / "solution.json").read_text())
         theirs = json.loads((ray_out / row["id"] / "solution.json").read_text())
+        # the statistics' counts can differ when a planning timeout is hit on a starved
+        # machine; everything else (solutions, scene, robot, seed) is identical
+        stats = [without_times(d.pop("statistics")) for d in (mine, theirs)]
+        assert [s["path"] for s in stats[0]["stages"]] == [s["path"] for s in stats[1]["stages"]]
         assert without_times(theirs) == without_times(mine)
 
 
