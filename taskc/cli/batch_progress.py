@@ -6,6 +6,8 @@ import shutil
 import time
 from typing import TYPE_CHECKING, TextIO
 
+from taskc.safetext import printable
+
 if TYPE_CHECKING:
     from taskc.batch.results import BatchResult
     from taskc.batch.runner import Event, Tally
@@ -78,7 +80,7 @@ class BatchProgress:
 
     def _line(self, text: str) -> None:
         self.clear()
-        print(text, file=self.stream, flush=True)
+        print(printable(text), file=self.stream, flush=True)
 
     def _draw(self, tally: Tally, *, force: bool) -> None:
         now = time.monotonic()

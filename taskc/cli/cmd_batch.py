@@ -72,7 +72,7 @@ def batch(
     """
     from taskc.batch.runner import batch as run_batch
     from taskc.cli.batch_progress import BatchProgress, summary
-    from taskc.cli.common import report
+    from taskc.cli.common import echo, report
     from taskc.errors import TaskcError
 
     progress = BatchProgress(sys.stderr, live=sys.stderr.isatty())
@@ -93,9 +93,9 @@ def batch(
         report(error)
         raise typer.Exit(EXIT_INVALID) from None
     progress.clear()
-    typer.echo(summary(result))
+    echo(summary(result))
     if result.interrupted:
-        print("interrupted: rerun the same command to plan the rest", file=sys.stderr)
+        echo("interrupted: rerun the same command to plan the rest", err=True)
         raise typer.Exit(EXIT_INTERRUPTED)
     if result.counts()["error"]:
         raise typer.Exit(EXIT_SOME_ERRORS)

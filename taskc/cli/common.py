@@ -82,7 +82,7 @@ def parse_params(assignments: list[str] | None) -> tuple[dict[str, object], dict
         try:
             name, value = parse_assignment(text)
         except ValueError as exc:
-            print(f"error: --param {exc}", file=sys.stderr)
+            echo(f"error: --param {exc}", err=True)
             raise typer.Exit(1) from None
         values[name] = value
     return values, {name: f"given by --param {name}" for name in values}
