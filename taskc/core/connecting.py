@@ -7,6 +7,7 @@ from typing import Any
 from taskc.core.context import InitContext
 from taskc.core.flags import CONNECT, InterfaceFlags
 from taskc.core.interface import Interface, Update
+from taskc.core.jobs import Job
 from taskc.core.pruning import set_status
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState, Status
@@ -111,7 +112,21 @@ class Connecting(Stage):
         """Attempt the best pending pair."""
         self._sort()
         pair = self._pending.pop()
-        self.compute_pair(pair.start, pair.end)
+        self.run_job(Job("pair", (pair.start, pair.end), token=pair))
+
+    def upcoming_jobs(self) -> list[Job]:
+        """One job per pending pair whose states are both ENABLED, best first."""
+        self._sort()
+        return [
+            Job("pair", (p.start, p.end), token=p)
+            for p in reversed(self._pending)
+            if p.start.enabled and p.end.enabled
+        ]
+
+    def execute_job(self, job: Job) -> None:
+        """Connect the job's pair of states."""
+        start, end = job.states
+        self.compute_pair(start, end)
 
     def compute_pair(self, start: InterfaceState, end: InterfaceState) -> None:
         """Connect ``start`` to ``end`` (override); answer with ``connect_states``."""

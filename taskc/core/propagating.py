@@ -16,6 +16,7 @@ from taskc.core.flags import (
     flow_symbols,
 )
 from taskc.core.interface import Interface
+from taskc.core.jobs import Job
 from taskc.core.properties import PropertyError
 from taskc.core.solution import SubTrajectory
 from taskc.core.stage import Stage
@@ -123,11 +124,27 @@ class PropagatingEitherWay(Stage):
         starts, ends = self.starts, self.ends
         if starts is not None and starts.has_enabled_front():
             state = starts.pop()
-            if self._init_from(state, forward=True):
-                self.compute_forward(state)
+            self.run_job(Job("forward", (state,)))
         if ends is not None and ends.has_enabled_front():
             state = ends.pop()
-            if self._init_from(state, forward=False):
+            self.run_job(Job("backward", (state,)))
+
+    def upcoming_jobs(self) -> list[Job]:
+        """One job per ENABLED state waiting in the pull interface, best first."""
+        jobs: list[Job] = []
+        for interface, kind in ((self.starts, "forward"), (self.ends, "backward")):
+            if interface is not None:
+                jobs.extend(Job(kind, (s,)) for s in interface if s.enabled)
+        return jobs
+
+    def execute_job(self, job: Job) -> None:
+        """Propagate the job's state: inherit its properties, then compute that way."""
+        (state,) = job.states
+        forward = job.kind == "forward"
+        if self._init_from(state, forward=forward):
+            if forward:
+                self.compute_forward(state)
+            else:
                 self.compute_backward(state)
 
     def _init_from(self, state: InterfaceState, *, forward: bool) -> bool:

@@ -17,6 +17,7 @@ from taskc.core.flags import (
     flow_symbols,
 )
 from taskc.core.interface import Interface
+from taskc.core.jobs import Job, Sent
 from taskc.core.properties import PropertyError, PropertyMap, undefined_error
 from taskc.core.seeding import derive_rng, problem_rng
 from taskc.core.solution import Solution, SubTrajectory
@@ -64,6 +65,13 @@ class Stage:
     """
 
     kind: ClassVar[str] = "stage"
+    parallel_safe: ClassVar[bool] = False
+    """Whether the stage's jobs are pure functions of their inputs (see :mod:`taskc.core.jobs`).
+
+    Only then may an executor compute them ahead of time in another process. A
+    stage that says so draws random numbers only from ``problem_rng`` and keeps
+    no state from one job to the next.
+    """
 
     def __init__(
         self,
@@ -94,6 +102,7 @@ class Stage:
         self.num_computes = 0
         self._callbacks: list[SolutionCallback] = []
         self._task: Task | None = None
+        self._capture: Sent | None = None
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r})"
@@ -278,6 +287,24 @@ class Stage:
         finally:
             self.compute_time += time.perf_counter() - t0
 
+    # ------------------------------------------------------------------- jobs
+    def upcoming_jobs(self) -> list[Job]:
+        """The jobs later ``compute`` calls will process, best first (parallel-safe stages)."""
+        return []
+
+    def execute_job(self, job: Job) -> None:
+        """Do ``job``'s work and send the results (parallel-safe stages override)."""
+        raise NotImplementedError(f"{type(self).__name__} has no jobs")
+
+    def run_job(self, job: Job) -> None:
+        """Do ``job`` here, or apply the result the task's executor computed for it."""
+        task = self._task
+        executor = task.executor if task is not None else None
+        if executor is None or not self.parallel_safe:
+            self.execute_job(job)
+        else:
+            executor.run(self, job)
+
     # ------------------------------------------------------- sending solutions
     def spawn(self, state: InterfaceState, solution: Solution | float = 0.0) -> None:
         """Generator output: the state goes to both sides, joined by ``solution``.
@@ -318,6 +345,9 @@ class Stage:
 
     def silent_failure(self) -> None:
         """Count a failure that stores nothing (no comment to show)."""
+        if self._capture is not None:
+            self._capture.silent_failures += 1
+            return
         self.num_failures += 1
 
     def copy_forwarded_properties(self, source: InterfaceState, target: InterfaceState) -> None:
@@ -347,6 +377,9 @@ class Stage:
         new_start: bool,
         new_end: bool,
     ) -> None:
+        if self._capture is not None:
+            self._capture.sends.append((sol, start, end, new_start, new_end))
+            return
         sol.creator = self
         sol.start = start
         sol.end = end

@@ -14,6 +14,7 @@ from taskc.core.container import ContainerBase
 from taskc.core.context import InitContext
 from taskc.core.flags import GENERATE
 from taskc.core.interface import Interface
+from taskc.core.jobs import Executor
 from taskc.core.report import StageStatistics, explain_failure, format_state, stage_statistics
 from taskc.core.seeding import derive_rng
 from taskc.core.serial import SerialContainer
@@ -54,6 +55,9 @@ class Task:
         seed: The task's seed.
         timeout: Default budget of ``plan`` (seconds), or None.
         planning_time: Seconds spent in the last ``plan`` call.
+        executor: Computes the jobs of parallel-safe stages (e.g. in worker
+            processes, :mod:`taskc.parallel`); None computes every job here, in
+            the scheduler's order.
     """
 
     def __init__(
@@ -74,6 +78,7 @@ class Task:
         if pruning is not None:
             self.pruning = pruning
         self.planning_time = 0.0
+        self.executor: Executor | None = None
         self._preempt = threading.Event()
         self._initialized = False
         self._rngs: dict[str, np.random.Generator] = {}
@@ -196,6 +201,9 @@ class Task:
         root = self.root
         t0 = time.perf_counter()
         outcome = PlanStatus.FAILED
+        executor = self.executor
+        if executor is not None:
+            executor.begin(None if timeout is None else t0 + timeout)
         try:
             while root.can_compute() and (max_solutions <= 0 or root.num_solutions < max_solutions):
                 if self._preempt.is_set():
@@ -204,6 +212,8 @@ class Task:
                 if timeout is not None and time.perf_counter() - t0 >= timeout:
                     outcome = PlanStatus.TIMED_OUT
                     break
+                if executor is not None:
+                    executor.prefetch()
                 try:
                     root.run_compute()
                 except Preempted:
@@ -211,6 +221,8 @@ class Task:
                 for callback in list(self._callbacks):
                     callback(self)
         finally:
+            if executor is not None:
+                executor.end()
             self._preempt.clear()
             self.planning_time = time.perf_counter() - t0
         return PlanStatus.SUCCESS if root.num_solutions > 0 else outcome

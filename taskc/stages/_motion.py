@@ -241,12 +241,18 @@ def send_result(
         stage.send_forward(state, other, solution)
 
 
-def plan_args(stage: Stage) -> dict[str, Any]:
-    """Keyword arguments of a solver call shared by the motion stages: timeout, constraints, rng."""
+def plan_args(stage: Stage, scene: PlanningScene) -> dict[str, Any]:
+    """Keyword arguments of a solver call shared by the motion stages: timeout, constraints, rng.
+
+    The random generator belongs to the problem (the task's seed, the stage's
+    kind and the start state ``scene.q``), not to the stage's continuing
+    stream: the same motion gets the same path whenever the search reaches
+    it, which lets worker processes plan it ahead of time (``parallel_safe``).
+    """
     return {
         "timeout_s": stage.properties.get("timeout", None),
         "path_constraints": tuple(stage.properties.get("path_constraints", ())),
-        "rng": stage.rng,
+        "rng": stage.problem_rng("motion", type(stage).__name__, np.asarray(scene.q, dtype=float)),
     }
 
 

@@ -12,6 +12,7 @@ import pinocchio as pin
 
 from taskc.core.context import InitContext
 from taskc.core.cost import CostFunction, CostTerm
+from taskc.core.jobs import Job
 from taskc.core.parallel import Wrapper
 from taskc.core.properties import PropertyError
 from taskc.core.solution import Marker, Solution, SubTrajectory
@@ -148,6 +149,8 @@ class ComputeIK(Wrapper):
         timeout (float, 1.0): safety net only.
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "IK",
@@ -251,18 +254,32 @@ class ComputeIK(Wrapper):
         if child is not None and child.can_compute():
             child.run_compute()
         if self._queue:
-            self._solve(self._queue.pop(0))
+            upstream = self._queue.pop(0)
+            self.run_job(self._job(upstream))
+
+    def upcoming_jobs(self) -> list[Job]:
+        """One job per queued target, cheapest first."""
+        return [self._job(upstream) for upstream in self._queue]
+
+    @staticmethod
+    def _job(upstream: Solution) -> Job:
+        state = upstream.start
+        assert state is not None
+        return Job("ik", (state,), (upstream.cost, upstream.comment), token=upstream)
+
+    def execute_job(self, job: Job) -> None:
+        """Solve one target: the job's state and its upstream cost and comment."""
+        (state,) = job.states
+        cost, comment = job.extra
+        self._solve(state, float(cost), str(comment))
 
     def on_child_solution(self, child: Stage, solution: Solution) -> None:
         """Queue the child's target (cheapest first, stable)."""
         bisect.insort_right(self._queue, solution, key=_cost)
 
     # -------------------------------------------------------------------- solving
-    def _solve(self, upstream: Solution) -> None:
-        state = upstream.start
-        assert state is not None
+    def _solve(self, state: InterfaceState, upstream_cost: float, prefix: str) -> None:
         scene = scene_of(state.scene)
-        prefix = upstream.comment
         try:
             self.properties.perform_init_from("interface", state.properties)
             target = self._target(scene)
@@ -291,11 +308,11 @@ class ComputeIK(Wrapper):
         except _Failed as exc:
             self._fail(state, scene, join_comment(prefix, exc.comment), exc.markers)
             return
-        self._run_ik(upstream, state, scene, target, reference, ignore, prefix)
+        self._run_ik(upstream_cost, state, scene, target, reference, ignore, prefix)
 
     def _run_ik(
         self,
-        upstream: Solution,
+        upstream_cost: float,
         state: InterfaceState,
         scene: PlanningScene,
         target: _Target,
@@ -337,7 +354,7 @@ class ComputeIK(Wrapper):
             timeout=float(p.get("timeout")),
         )
         for q in solutions:
-            cost = upstream.cost + solution_distance(q[columns], reference[columns])
+            cost = upstream_cost + solution_distance(q[columns], reference[columns])
             solution = SubTrajectory(cost=cost, comment=prefix)
             solution.markers.append(self._target_marker(target, failed=False))
             self._spawn_state(state, scene.with_state(q), solution)

@@ -90,6 +90,8 @@ class Connect(Connecting):
         marker_ns: Marker namespace (default: the name).
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "connect",

@@ -127,6 +127,8 @@ class MoveRelative(PropagatingEitherWay):
         marker_ns: Marker namespace (default: the name).
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "move relative",
@@ -267,7 +269,7 @@ class MoveRelative(PropagatingEitherWay):
         target = np.array(scene.q, dtype=float)
         for joint, delta in deltas.items():
             target[robot.joint_index(joint)] += sign * float(delta)
-        result = self.planner.plan(scene, target, group, **plan_args(self))
+        result = self.planner.plan(scene, target, group, **plan_args(self, scene))
         timed = timed_trajectory(result, np.asarray(scene.q), backward=backward)
         markers = solver_markers(result)
         if result.success and timed is not None:
@@ -305,7 +307,7 @@ class MoveRelative(PropagatingEitherWay):
         start_pose = scene.frame_pose(frame.link) * frame.offset
         target = _moved(start_pose, linear, angular)
         result = self.planner.plan_to_pose(
-            scene, frame.link, frame.offset, target, group, **plan_args(self)
+            scene, frame.link, frame.offset, target, group, **plan_args(self, scene)
         )
         timed = timed_trajectory(result, np.asarray(scene.q), backward=backward)
         reached_pose = (

@@ -95,6 +95,8 @@ class MoveTo(PropagatingEitherWay):
         marker_ns: Marker namespace (default: the name).
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "move to",
@@ -204,7 +206,7 @@ class MoveTo(PropagatingEitherWay):
         if problem:
             raise TaskcError(problem)
         goal = self.require("goal")
-        args = plan_args(self)
+        args = plan_args(self, scene)
         if isinstance(goal, FramePose | PointGoal):
             frame = ik_frame_of(self, robot, group)
             require_frame(scene, frame.link, "ik_frame")

@@ -1,0 +1,308 @@
+"""ProcessExecutor: plan one task's stage jobs ahead of time in worker processes.
+
+The scheduler (MTC's, unchanged) keeps running in this process. Before each
+of its iterations the executor hands upcoming jobs of parallel-safe stages
+(IK per target, each motion from a state, each connect pair) to idle
+workers; when the scheduler reaches a job, the executor applies the worker's
+result — waiting for it if needed, or computing the job here when no worker
+has it and none is free. Because a parallel-safe job is a pure function of
+its inputs and the seed (:mod:`taskc.core.jobs`), the search finds the same
+solutions, in the same order, with any number of workers; the workers only
+change how soon each result is there.
+
+Workers are forked (the task's tree, robot and collision worlds are then
+shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
+them at once, so Ctrl-C, a timeout or enough solutions stop them promptly.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from dataclasses import dataclass, field
+from multiprocessing.connection import Connection, wait
+from multiprocessing.process import BaseProcess
+from types import TracebackType
+from typing import Any
+
+from taskc.core.jobs import Job, replay
+from taskc.core.stage import Preempted, Stage
+from taskc.core.task import Task
+from taskc.parallel.wire import WorldTokens, dump_job, load_reply
+from taskc.parallel.worker import serve
+from taskc.robot.model import RobotModel
+
+__all__ = ["ProcessExecutor", "default_jobs"]
+
+_POLL_S = 0.05
+"""How often a wait for a result looks at Ctrl-C and the deadline."""
+
+
+def default_jobs() -> int:
+    """The number of cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@dataclass(eq=False)
+class _Worker:
+    process: BaseProcess
+    conn: Connection
+    known: set[int] = field(default_factory=set)
+    job_id: int | None = None
+    alive: bool = True
+
+
+@dataclass(eq=False)
+class _Pending:
+    stage: Stage
+    job: Job
+    worker: _Worker | None
+    reply: bytes | None = None
+    failed: bool = False
+
+
+class ProcessExecutor:
+    """Computes parallel-safe stage jobs of ``task`` in ``jobs`` forked worker processes.
+
+    Use as a context manager around ``task.plan``; it attaches itself to the
+    task on entry and ends the workers on exit::
+
+        with ProcessExecutor(task, robot, jobs=2):
+            task.plan(max_solutions=10)
+
+    Args:
+        task: The task (initialized on entry if it is not yet).
+        robot: The robot the task's scenes belong to (None for robot-free trees).
+        jobs: Number of worker processes (at least 1).
+
+    Attributes:
+        jobs_remote: Jobs whose results came from a worker.
+        jobs_local: Jobs computed in this process (no free worker, or a worker failed).
+        jobs_wasted: Results computed ahead of time that the search never needed.
+    """
+
+    def __init__(self, task: Task, robot: RobotModel | None, jobs: int) -> None:
+        if jobs < 1:
+            raise ValueError(f"jobs must be at least 1, not {jobs}")
+        self.task = task
+        self.robot = robot
+        self.num_workers = jobs
+        self.jobs_remote = 0
+        self.jobs_local = 0
+        self.jobs_wasted = 0
+        self._workers: list[_Worker] = []
+        self._pending: dict[Any, _Pending] = {}
+        self._by_id: dict[int, tuple[Any, _Pending]] = {}
+        self._urgent: list[tuple[Any, _Pending]] = []
+        self._consumed: dict[Any, Job] = {}  # keeps ids of consumed jobs from being reused
+        self._next_id = 0
+        self._tokens = WorldTokens()
+        self._index: dict[int, int] = {}
+        self._deadline: float | None = None
+
+    # --------------------------------------------------------------- lifecycle
+    def __enter__(self) -> ProcessExecutor:
+        self.start()
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
+
+    def start(self) -> None:
+        """Initialize the task, fork the workers and attach to the task."""
+        task = self.task
+        if not task._initialized:
+            task.init()
+        self._index = {id(s): i for i, s in enumerate(task.root.iter_stages())}
+        context = multiprocessing.get_context("fork")
+        for _ in range(self.num_workers):
+            ours, theirs = context.Pipe(duplex=True)
+            process = context.Process(
+                target=serve,
+                args=(theirs, task, self.robot, [w.conn for w in self._workers]),
+                daemon=True,
+                name="taskc-worker",
+            )
+            process.start()
+            theirs.close()
+            self._workers.append(_Worker(process, ours))
+        task.executor = self
+
+    def close(self) -> None:
+        """End the workers now (work in progress is dropped) and detach from the task."""
+        if self.task.executor is self:
+            self.task.executor = None
+        for worker in self._workers:
+            if worker.process.is_alive():
+                worker.process.terminate()
+        for worker in self._workers:
+            worker.process.join(timeout=5)
+            if worker.process.is_alive():
+                worker.process.kill()
+                worker.process.join(timeout=5)
+            worker.conn.close()
+            worker.alive = False
+        self.jobs_wasted += sum(1 for p in self._pending.values() if p.reply is not None)
+        self._workers = []
+        self._pending.clear()
+        self._by_id.clear()
+        self._urgent.clear()
+
+    @property
+    def worker_pids(self) -> list[int]:
+        """Process ids of the live workers."""
+        return [w.process.pid for w in self._workers if w.alive and w.process.pid is not None]
+
+    # ---------------------------------------------------------- Executor protocol
+    def begin(self, deadline: float | None) -> None:
+        """A planning run starts with this deadline (``time.perf_counter`` value) or none."""
+        self._deadline = deadline
+
+    def end(self) -> None:
+        """The planning run is over; workers keep their results for a resumed run."""
+        self._deadline = None
+
+    def prefetch(self) -> None:
+        """Hand the best upcoming jobs to idle workers."""
+        self._collect(block=False)
+        self._fill()
+
+    def run(self, stage: Stage, job: Job) -> None:
+        """Apply ``job``'s result to ``stage``: a worker's, or one computed here.
+
+        A job no worker has yet goes to the next free worker, ahead of every
+        job computed in advance; the scheduler waits for it (feeding the other
+        workers meanwhile) rather than compute it itself, so that no worker idles
+        while this process is busy. Only when no worker is left does it compute
+        here.
+        """
+        key = job.key(stage)
+        pending = self._pending.get(key)
+        if pending is None:
+            if not any(w.alive for w in self._workers):
+                self._consumed[key] = job
+                self.jobs_local += 1
+                stage.execute_job(job)
+                return
+            pending = _Pending(stage, job, None)
+            self._pending[key] = pending
+            self._urgent.append((key, pending))
+            self._fill()
+        while pending.reply is None and not pending.failed:
+            if pending.worker is None and not any(w.alive for w in self._workers):
+                pending.failed = True
+                break
+            self._check_stop()
+            self._collect(block=True)
+            self._fill()
+        del self._pending[key]
+        self._consumed[key] = job
+        if pending.failed or pending.reply is None:
+            self.jobs_local += 1
+            stage.execute_job(job)
+            return
+        sent = load_reply(pending.reply, job.states, stage, self.robot)
+        self.jobs_remote += 1
+        replay(stage, sent)
+
+    # ----------------------------------------------------------------- internals
+    def _check_stop(self) -> None:
+        if self.task.preempt_requested:
+            raise Preempted
+        if self._deadline is not None and time.perf_counter() >= self._deadline:
+            raise Preempted
+
+    def _idle(self) -> list[_Worker]:
+        return [w for w in self._workers if w.alive and w.job_id is None]
+
+    def _submit(self, worker: _Worker, pending: _Pending, key: Any) -> None:
+        """Send ``pending``'s job to ``worker``; on failure it is marked to be computed here."""
+        job_id = self._next_id
+        self._next_id += 1
+        job, stage = pending.job, pending.stage
+        inputs = tuple((s.scene, s.properties) for s in job.states)
+        message = (job_id, self._index[id(stage)], job.kind, inputs, job.extra)
+        pending.worker = worker
+        try:
+            data = dump_job(message, self._tokens, worker.known)
+            worker.conn.send_bytes(job_id.to_bytes(8, "little", signed=True) + data)
+        except Exception:  # unpicklable input or a dead worker: compute it here
+            pending.failed = True
+            if not worker.process.is_alive():
+                worker.alive = False
+            return
+        worker.job_id = job_id
+        self._by_id[job_id] = (key, pending)
+
+    def _fill(self) -> None:
+        """Give every idle worker a job: the ones the scheduler waits for, then upcoming ones."""
+        idle = self._idle()
+        while idle and self._urgent:
+            key, pending = self._urgent.pop(0)
+            self._submit(idle.pop(0), pending, key)
+        if not idle:
+            return
+        for stage, job in self._upcoming():
+            key = job.key(stage)
+            if key in self._pending or key in self._consumed:
+                continue
+            pending = self._pending[key] = _Pending(stage, job, None)
+            self._submit(idle.pop(0), pending, key)
+            if not idle:
+                return
+
+    def _upcoming(self) -> list[tuple[Stage, Job]]:
+        """Upcoming jobs of the parallel-safe stages, in the order the scheduler may reach them.
+
+        A serial container lets each child that can compute do one job per
+        pass, in order; so the guess is every stage's next job in tree order,
+        then every stage's second job, and so on.
+        """
+        found: list[tuple[tuple[int, int], Stage, Job]] = []
+        for order, stage in enumerate(self.task.root.iter_stages()):
+            if stage.parallel_safe:
+                jobs = stage.upcoming_jobs()
+                found.extend(((rank, order), stage, job) for rank, job in enumerate(jobs))
+        found.sort(key=lambda item: item[0])
+        return [(stage, job) for _, stage, job in found]
+
+    def _collect(self, *, block: bool) -> None:
+        """Receive the replies that are there (``block``: wait up to one poll interval)."""
+        busy = {w.conn: w for w in self._workers if w.alive and w.job_id is not None}
+        if not busy:
+            return
+        ready = wait(list(busy), timeout=_POLL_S if block else 0)
+        for conn in ready:
+            worker = busy[conn]  # type: ignore[index]
+            try:
+                job_id, status, payload = worker.conn.recv()
+            except (EOFError, OSError):
+                self._lost(worker)
+                continue
+            worker.job_id = None
+            entry = self._by_id.pop(job_id, None)
+            if entry is None:
+                continue
+            _key, pending = entry
+            if status == "ok":
+                pending.reply = payload
+            else:
+                pending.failed = True
+
+    def _lost(self, worker: _Worker) -> None:
+        """A worker died: its job is computed here when the search reaches it."""
+        worker.alive = False
+        if worker.job_id is not None:
+            entry = self._by_id.pop(worker.job_id, None)
+            if entry is not None:
+                entry[1].failed = True
+        worker.job_id = None

@@ -1,0 +1,82 @@
+"""A worker process: runs stage jobs on its copy of the task tree and sends back what they sent.
+
+Workers are forked from the scheduler after the task is initialized, so each
+holds the compiled tree, the robot and the collision worlds from the start
+(nothing is loaded twice) and never touches the scheduler's search graph: a
+job names a stage by its index in the tree and brings its input states.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import time
+import traceback
+from collections.abc import Sequence
+from multiprocessing.connection import Connection
+
+from taskc.core.jobs import Job, capturing
+from taskc.core.stage import Stage
+from taskc.core.state import InterfaceState
+from taskc.core.task import Task
+from taskc.parallel.wire import dump_reply, load_job
+from taskc.robot.model import RobotModel
+from taskc.scene import PlanningScene
+
+__all__ = ["serve"]
+
+
+_PARENT_CHECK_S = 1.0
+"""How often an idle worker checks that the scheduler still runs."""
+
+
+def serve(
+    conn: Connection, task: Task, robot: RobotModel | None, inherited: Sequence[Connection] = ()
+) -> None:
+    """Answer jobs from ``conn`` until it closes or the scheduler dies (a worker's body).
+
+    A job arrives as its id (8 bytes, little-endian) and the pickled job. Each
+    reply is ``(job id, "ok", pickled sends)`` or ``(job id, "error", text)``;
+    the scheduler computes a job itself when its worker reports an error.
+
+    Args:
+        conn: This worker's end of its pipe.
+        task: The forked task (its tree is this worker's copy).
+        robot: The robot of the task's scenes.
+        inherited: The scheduler's ends of other workers' pipes, inherited by the
+            fork; closed here so that each pipe closes when the scheduler's end does.
+    """
+    for other in inherited:
+        other.close()
+    parent = os.getppid()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the scheduler's to handle
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    task.executor = None  # jobs run here, never handed on
+    stages: list[Stage] = list(task.root.iter_stages())
+    worlds: dict[int, PlanningScene] = {}
+    while True:
+        try:
+            while not conn.poll(_PARENT_CHECK_S):
+                if os.getppid() != parent:
+                    return
+            data = conn.recv_bytes()
+        except (EOFError, OSError):
+            return
+        if len(data) < 8:
+            return
+        job_id = int.from_bytes(data[:8], "little", signed=True)
+        try:
+            _, index, kind, inputs, extra = load_job(data[8:], robot, worlds)
+            stage = stages[index]
+            states = tuple(InterfaceState(scene, props) for scene, props in inputs)
+            t0 = time.perf_counter()
+            with capturing(stage) as sent:
+                stage.execute_job(Job(kind, states, extra))
+            sent.seconds = time.perf_counter() - t0
+            reply: tuple[int, str, bytes | str] = (job_id, "ok", dump_reply(sent, states, stage))
+        except Exception:
+            reply = (job_id, "error", traceback.format_exc(limit=8))
+        try:
+            conn.send(reply)
+        except (BrokenPipeError, OSError):
+            return

@@ -1,0 +1,209 @@
+"""ProcessExecutor on robot-free trees: the same solutions as the serial search, for any N."""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import signal
+import time
+from collections.abc import Callable
+
+import pytest
+
+from taskc.core import (
+    Alternatives,
+    Connecting,
+    Fallbacks,
+    Generator,
+    InterfaceState,
+    PropagatingEitherWay,
+    SerialContainer,
+    SubTrajectory,
+    Task,
+)
+from taskc.core.flags import Direction
+from taskc.parallel import ProcessExecutor
+
+
+def _h(*parts: object) -> int:
+    """A stable hash of the parts (never Python's salted ``hash``)."""
+    return int.from_bytes(hashlib.sha256(repr(parts).encode()).digest()[:4], "little")
+
+
+class Numbers(Generator):
+    """Spawns the integers ``0..n-1`` as scenes, cost ``i % 3``."""
+
+    def __init__(self, name: str, n: int) -> None:
+        super().__init__(name)
+        self.n = n
+        self.i = 0
+
+    def reset(self) -> None:
+        super().reset()
+        self.i = 0
+
+    def can_compute(self) -> bool:
+        return self.i < self.n
+
+    def compute(self) -> None:
+        self.spawn(InterfaceState(self.i), float(self.i % 3))
+        self.i += 1
+
+
+class PureStep(PropagatingEitherWay):
+    """Maps scene ``x`` to ``f(x)`` (1–2 results, some failing); a pure, slow-ish job."""
+
+    parallel_safe = True
+
+    def __init__(self, name: str, salt: int, direction: Direction | None = None) -> None:
+        super().__init__(name, direction)
+        self.salt = salt
+
+    def _results(self, x: int) -> list[tuple[int, float]]:
+        h = _h(self.salt, x)
+        time.sleep((h % 7) / 1000.0)  # uneven durations: replies come back out of order
+        if h % 5 == 0:
+            return []
+        return [(x * 10 + k, float((h >> (4 * k)) % 11)) for k in range(1 + h % 2)]
+
+    def compute_forward(self, start: InterfaceState) -> None:
+        results = self._results(start.scene)
+        if not results:
+            self.send_forward(
+                start, start.copy(), SubTrajectory.failure(f"no step from {start.scene}")
+            )
+        for value, cost in results:
+            self.send_forward(start, InterfaceState(value), SubTrajectory(("fw", value), cost))
+
+    def compute_backward(self, end: InterfaceState) -> None:
+        results = self._results(end.scene)
+        if not results:
+            self.silent_failure()
+        for value, cost in results:
+            self.send_backward(InterfaceState(value), end, SubTrajectory(("bw", value), cost))
+
+
+class PureConnect(Connecting):
+    """Connects scenes ``a`` and ``b`` at cost ``|a - b| % 13``; fails for some pairs."""
+
+    parallel_safe = True
+
+    def compute_pair(self, start: InterfaceState, end: InterfaceState) -> None:
+        a, b = start.scene, end.scene
+        time.sleep((_h(a, b) % 5) / 1000.0)
+        if _h(a, b) % 4 == 0:
+            solution = SubTrajectory.failure(f"cannot connect {a} and {b}")
+        else:
+            solution = SubTrajectory(("conn", a, b), float(abs(a - b) % 13))
+        self.connect_states(start, end, solution)
+
+    def compatible(self, start: InterfaceState, end: InterfaceState) -> bool:
+        return True
+
+
+def _pick_place_like() -> Task:
+    fw = Direction.FORWARD
+    bw = Direction.BACKWARD
+    return Task(
+        "t",
+        [
+            Numbers("start", 4),
+            PureStep("approach", 1, fw),
+            PureConnect("transit"),
+            PureStep("reach", 2, bw),
+            SerialContainer(
+                "grasp", [Numbers("grasps", 5), PureStep("lift", 3, fw), PureStep("retreat", 4, fw)]
+            ),
+        ],
+    )
+
+
+def _with_alternatives() -> Task:
+    fw = Direction.FORWARD
+    return Task(
+        "t",
+        [
+            Numbers("start", 5),
+            Alternatives(
+                "alts", [PureStep("a", 5, fw), PureStep("b", 6, fw), PureStep("c", 7, fw)]
+            ),
+            Fallbacks("fall", [PureStep("x", 8, fw), PureStep("y", 9, fw)]),
+        ],
+    )
+
+
+def _pruned() -> Task:
+    task = _pick_place_like()
+    task.pruning = True
+    return task
+
+
+TREES: dict[str, Callable[[], Task]] = {
+    "serial with connect": _pick_place_like,
+    "alternatives and fallbacks": _with_alternatives,
+    "pruning": _pruned,
+}
+
+
+def _describe(task: Task) -> list[tuple[float, list[object]]]:
+    """Each solution's cost and its trajectories in order."""
+    return [(s.cost, [sub.trajectory for sub in s.sub_trajectories()]) for s in task.solutions]
+
+
+def _plan(make: Callable[[], Task], jobs: int, max_solutions: int = 0) -> Task:
+    task = make()
+    if jobs == 1:
+        task.plan(max_solutions)
+        return task
+    with ProcessExecutor(task, None, jobs) as executor:
+        task.plan(max_solutions)
+    assert executor.jobs_remote > 0
+    return task
+
+
+@pytest.mark.parametrize("tree", sorted(TREES))
+@pytest.mark.parametrize("jobs", [2, 3])
+def test_exhaustive_search_finds_the_serial_solutions(tree: str, jobs: int) -> None:
+    serial = _plan(TREES[tree], 1)
+    parallel = _plan(TREES[tree], jobs)
+    assert serial.num_solutions > 3
+    assert _describe(parallel) == _describe(serial)
+    assert [len(s.failures) for s in parallel.stages()] == [
+        len(s.failures) for s in serial.stages()
+    ]
+    assert [s.num_failures for s in parallel.stages()] == [s.num_failures for s in serial.stages()]
+
+
+def test_max_solutions_gives_the_serial_first_solutions() -> None:
+    serial = _plan(_pick_place_like, 1, max_solutions=3)
+    parallel = _plan(_pick_place_like, 2, max_solutions=3)
+    assert _describe(parallel) == _describe(serial)
+
+
+def test_a_killed_worker_loses_nothing() -> None:
+    serial = _plan(_pick_place_like, 1)
+    task = _pick_place_like()
+    with ProcessExecutor(task, None, 2) as executor:
+        os.kill(executor.worker_pids[0], signal.SIGKILL)
+        task.plan()
+    assert _describe(task) == _describe(serial)
+
+
+def test_close_ends_the_workers_and_detaches() -> None:
+    task = _pick_place_like()
+    executor = ProcessExecutor(task, None, 2)
+    executor.start()
+    pids = executor.worker_pids
+    assert len(pids) == 2
+    assert task.executor is executor
+    task.plan(max_solutions=1)
+    executor.close()
+    assert task.executor is None
+    for pid in pids:
+        with pytest.raises(ProcessLookupError):
+            os.kill(pid, 0)
+
+
+def test_jobs_must_be_positive() -> None:
+    with pytest.raises(ValueError, match="jobs must be at least 1, not 0"):
+        ProcessExecutor(_pick_place_like(), None, 0)
