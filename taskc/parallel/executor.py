@@ -83,6 +83,8 @@ class ProcessExecutor:
         jobs_remote: Jobs whose results came from a worker.
         jobs_local: Jobs computed in this process (no free worker, or a worker failed).
         jobs_wasted: Results computed ahead of time that the search never needed.
+        worker_peak_rss: Peak resident memory (bytes) of each worker, read when
+            the workers are ended (Linux only; empty elsewhere).
     """
 
     def __init__(self, task: Task, robot: RobotModel | None, jobs: int) -> None:
@@ -94,6 +96,7 @@ class ProcessExecutor:
         self.jobs_remote = 0
         self.jobs_local = 0
         self.jobs_wasted = 0
+        self.worker_peak_rss: list[int] = []
         self._workers: list[_Worker] = []
         self._pending: dict[Any, _Pending] = {}
         self._by_id: dict[int, tuple[Any, _Pending]] = {}
@@ -141,6 +144,9 @@ class ProcessExecutor:
         """End the workers now (work in progress is dropped) and detach from the task."""
         if self.task.executor is self:
             self.task.executor = None
+        self.worker_peak_rss = [
+            rss for w in self._workers if (rss := _peak_rss(w.process.pid)) is not None
+        ]
         for worker in self._workers:
             if worker.process.is_alive():
                 worker.process.terminate()
@@ -306,3 +312,15 @@ class ProcessExecutor:
             if entry is not None:
                 entry[1].failed = True
         worker.job_id = None
+
+
+def _peak_rss(pid: int | None) -> int | None:
+    """A live process's peak resident memory in bytes (``VmHWM``), or None."""
+    try:
+        with open(f"/proc/{pid}/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError):
+        return None
+    return None
