@@ -1,3 +1,68 @@
-"""taskc: task-level motion planning for robot manipulation from YAML task trees."""
+"""taskc: task-level motion planning for robot manipulation from YAML task trees.
+
+The Python API (see ``docs/python-api.md``)::
+
+    import taskc
+
+    task = taskc.load("tasks/pick_place.yaml")      # validated; TaskError otherwise
+    result = task.plan(max_solutions=3, seed=1)
+    result.save("out")                              # out/solution.json
+    assert taskc.check("out/solution.json").valid
+
+Importing ``taskc`` is light: the names below are imported on first use, and
+none of pinocchio, OMPL, toppra or rerun is imported before planning needs it.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
+
+if TYPE_CHECKING:
+    from taskc.check.report import CheckReport
+    from taskc.pipeline import (
+        Interrupts,
+        Motion,
+        PlanProgress,
+        PlanResult,
+        SavedOutputs,
+        SceneEdit,
+        Solution,
+        Task,
+        TaskError,
+        load,
+    )
+    from taskc.pipeline import check as check
+
+_LAZY = {
+    "CheckReport": "taskc.check.report",
+    "Interrupts": "taskc.pipeline",
+    "Motion": "taskc.pipeline",
+    "PlanProgress": "taskc.pipeline",
+    "PlanResult": "taskc.pipeline",
+    "SavedOutputs": "taskc.pipeline",
+    "SceneEdit": "taskc.pipeline",
+    "Solution": "taskc.pipeline",
+    "Task": "taskc.pipeline",
+    "TaskError": "taskc.pipeline",
+    "load": "taskc.pipeline",
+}
+
+__all__ = [*sorted(_LAZY), "__version__", "check"]
+
+
+def __getattr__(name: str) -> Any:
+    """Import the public names on first use (``taskc.check`` is the callable package)."""
+    if name == "check":
+        return importlib.import_module("taskc.check")
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'taskc' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(__all__))

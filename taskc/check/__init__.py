@@ -10,6 +10,10 @@
     assert report.ok
 """
 
+import sys
+import types
+from typing import TYPE_CHECKING, Any
+
 from taskc.check.replay import check_document, check_solution_file
 from taskc.check.report import CheckReport, Finding, FindingKind, SolutionSummary
 from taskc.check.tolerances import CheckOptions
@@ -23,3 +27,20 @@ __all__ = [
     "check_document",
     "check_solution_file",
 ]
+
+
+class _CallableModule(types.ModuleType):
+    """This package is also the function ``taskc.check(path_or_result)`` of the public API.
+
+    ``taskc.check`` names both this package and that function; once the package
+    is imported it is the attribute ``taskc.check``, so calling it must check.
+    """
+
+    def __call__(self, target: Any, *, solution: int | None = None) -> CheckReport:
+        from taskc.pipeline.check import check
+
+        return check(target, solution=solution)
+
+
+if not TYPE_CHECKING:
+    sys.modules[__name__].__class__ = _CallableModule

@@ -119,6 +119,11 @@ class CheckReport:
         """Whether at least one solution was checked and nothing was found."""
         return bool(self.solutions) and not self.findings
 
+    @property
+    def valid(self) -> bool:
+        """Same as :attr:`ok`: the name of the public API (``taskc.check(...).valid``)."""
+        return self.ok
+
     def findings_of(self, solution: int) -> list[Finding]:
         """The findings of one solution."""
         return [f for f in self.findings if f.solution == solution]

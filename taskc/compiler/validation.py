@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 
 from taskc.errors import Diagnostic
-from taskc.spec.validate import Check, registered_checks, validate_file
+from taskc.spec.validate import Check, LoadedTask, load_and_validate, registered_checks, validate_file
 
 
 def all_checks() -> list[Check]:
@@ -34,3 +34,22 @@ def validate_task_file(
         The diagnostics; no error means the file is valid and compiles.
     """
     return validate_file(path, text, checks=all_checks(), root=root)
+
+
+def load_validated(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    root: str | os.PathLike[str] | None = None,
+) -> tuple[LoadedTask | None, list[Diagnostic]]:
+    """Parse and fully validate a task file once: the task (None if schema-invalid), diagnostics.
+
+    Args:
+        path: The task file.
+        text: Its content, when it is not read from disk.
+        root: The directory includes must stay in (default: the task file's directory).
+
+    Returns:
+        The loaded task and the diagnostics of :func:`validate_task_file`.
+    """
+    return load_and_validate(path, text, checks=all_checks(), root=root)

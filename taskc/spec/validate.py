@@ -241,9 +241,31 @@ def validate_file(
     Returns:
         The diagnostics in file order; no error means the file is valid.
     """
+    return load_and_validate(path, text, checks=checks, root=root)[1]
+
+
+def load_and_validate(
+    path: str | os.PathLike[str],
+    text: str | None = None,
+    *,
+    checks: Sequence[Check] | None = None,
+    root: str | os.PathLike[str] | None = None,
+) -> tuple[LoadedTask | None, list[Diagnostic]]:
+    """Parse a task file once: the loaded task (if schema-valid) and every diagnostic.
+
+    Args:
+        path: The task file.
+        text: Its content, when it is not read from disk.
+        checks: The semantic checks to run (default: the registered ones).
+        root: The directory includes must stay in (default: the task file's directory).
+
+    Returns:
+        The loaded task (None when the schema rejects it) and the diagnostics in
+        file order; the task is valid when no diagnostic is an error.
+    """
     task, diagnostics = _load(path, text, root)
     if task is None:
-        return diagnostics
+        return None, diagnostics
     for check in registered_checks() if checks is None else checks:
         diagnostics.extend(check(task))
-    return sort_diagnostics(diagnostics)
+    return task, sort_diagnostics(diagnostics)

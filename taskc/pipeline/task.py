@@ -1,0 +1,237 @@
+"""``taskc.load`` and ``taskc.Task``: a validated task, from a file or from Python data."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Protocol
+
+from taskc.errors import Diagnostic, TaskcError
+from taskc.pipeline.errors import TaskError, errors_only
+
+if TYPE_CHECKING:
+    from taskc.compiler.build import CompiledTask
+    from taskc.core.report import StageStatistics
+    from taskc.pipeline.result import PlanResult
+    from taskc.pipeline.signals import Interrupts
+    from taskc.spec.task import TaskSpec
+    from taskc.spec.validate import LoadedTask
+
+
+class PlanProgress(Protocol):
+    """What a progress callback can read while a task is planned."""
+
+    @property
+    def name(self) -> str:
+        """The task's name."""
+        ...
+
+    @property
+    def num_solutions(self) -> int:
+        """Full solutions so far."""
+        ...
+
+    def statistics(self) -> list[StageStatistics]:
+        """Per-stage counts so far, depth first."""
+        ...
+
+
+ProgressCallback = Callable[[PlanProgress], None]
+"""Called after every planning iteration with the task being planned."""
+
+Parameters = Mapping[str, Any]
+"""Values of a task's parameters, by name."""
+
+
+def _check_parameters(file: str, params: Parameters | None) -> None:
+    """The hook for task parameters: today a task file has none, so none may be given."""
+    if params:
+        names = ", ".join(sorted(params))
+        message = f"task parameters are not supported yet; remove the values given for: {names}"
+        raise TaskError([Diagnostic(file, 0, 0, "", message)])
+
+
+def _validated(file: str, text: str | None) -> tuple[LoadedTask, list[Diagnostic]]:
+    """Parse and validate once; the task and its warnings, or TaskError with every error."""
+    from taskc.compiler.validation import load_validated
+
+    loaded, diagnostics = load_validated(file, text)
+    if loaded is None or errors_only(diagnostics):
+        raise TaskError(diagnostics)
+    return loaded, diagnostics
+
+
+def load(path: str | os.PathLike[str], *, params: Parameters | None = None) -> Task:
+    """Load and validate a task file (read once), as ``taskc validate`` does.
+
+    Args:
+        path: The task file (``.yaml``).
+        params: Values of the task's parameters (reserved: task files have none yet,
+            so a non-empty mapping is an error).
+
+    Returns:
+        The validated task; its warnings are in ``task.warnings``.
+
+    Raises:
+        TaskError: The file is missing or invalid; ``error.diagnostics`` holds every
+            problem, each with its file, line and column.
+    """
+    file = os.fspath(path)
+    _check_parameters(file, params)
+    return Task(*_validated(file, None))
+
+
+class Task:
+    """A validated task: load it with :func:`taskc.load` or :meth:`Task.from_dict`.
+
+    Two tasks are equal when their specs are (the file name does not count).
+
+    Attributes:
+        warnings: The warnings validation found (errors would have raised).
+    """
+
+    def __init__(self, loaded: LoadedTask, diagnostics: Sequence[Diagnostic] = ()) -> None:
+        self._loaded = loaded
+        self.warnings: tuple[Diagnostic, ...] = tuple(diagnostics)
+
+    @classmethod
+    def from_dict(
+        cls, data: Mapping[str, Any], source: str | os.PathLike[str] | None = None
+    ) -> Task:
+        """A task from plain data (what ``yaml.safe_load`` of a task file gives), validated.
+
+        Validation is that of a file: the data is written as YAML and read back,
+        so diagnostics give lines of that text (``Task.from_dict(d)`` rejects what
+        ``taskc validate`` rejects, with the same messages and YAML paths).
+
+        Args:
+            data: The task, as a mapping.
+            source: A file name for messages; relative paths in the data (robot
+                configs, includes, meshes) resolve against its folder (default:
+                ``<dict>`` in the current folder).
+
+        Raises:
+            TaskError: The data is not a valid task.
+        """
+        from taskc.pipeline.yamltext import to_yaml
+
+        file = "<dict>" if source is None else os.fspath(source)
+        if not isinstance(data, Mapping):
+            message = f"a task is a mapping of keys, not {type(data).__name__}"
+            raise TaskError([Diagnostic(file, 0, 0, "", message)])
+        try:
+            text = to_yaml(data, file)
+        except TaskcError as error:
+            raise TaskError.of(error, file) from None
+        return cls(*_validated(file, text))
+
+    # -- what it is ------------------------------------------------------------------
+    @property
+    def spec(self) -> TaskSpec:
+        """The validated spec (read-only)."""
+        return self._loaded.spec
+
+    @property
+    def name(self) -> str:
+        """The task's name (its ``task:`` key)."""
+        return self._loaded.spec.task
+
+    @property
+    def file(self) -> str:
+        """The file it was loaded from (or the ``source`` of :meth:`from_dict`)."""
+        return self._loaded.file
+
+    @property
+    def loaded(self) -> LoadedTask:
+        """The loaded task with its source marks (for the compiler and checks)."""
+        return self._loaded
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Task):
+            return NotImplemented
+        return self.spec == other.spec
+
+    __hash__ = None  # type: ignore[assignment]  # mutable specs: not hashable
+
+    def __repr__(self) -> str:
+        return f"taskc.Task({self.name!r}, file={self.file!r})"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The task as plain data: the keys that are set, includes and anchors expanded."""
+        return self.spec.model_dump(mode="json", by_alias=True, exclude_unset=True, warnings=False)
+
+    def to_yaml(self) -> str:
+        """The task as YAML text; ``taskc.load`` of it gives an equal task."""
+        from taskc.pipeline.yamltext import to_yaml
+
+        return to_yaml(self.to_dict(), self.file)
+
+    # -- planning --------------------------------------------------------------------
+    def compile(self, seed: int | None = None) -> CompiledTask:
+        """The stage tree of this task, ready to plan (a new one on every call).
+
+        Args:
+            seed: The random seed (default: the task's ``seed``).
+
+        Raises:
+            TaskError: The robot or a value the checks cannot see is invalid.
+        """
+        from taskc.compiler.build import compile_task
+
+        try:
+            return compile_task(self._loaded, seed=seed)
+        except TaskcError as error:
+            raise TaskError.of(error, self.file) from None
+
+    def plan(
+        self,
+        max_solutions: int | None = None,
+        seed: int | None = None,
+        timeout: float | None = None,
+        record: bool = False,
+        progress: ProgressCallback | None = None,
+        *,
+        jobs: int | None = None,
+        interrupts: Interrupts | None = None,
+    ) -> PlanResult:
+        """Plan the task: compile it, search, time the motions; nothing is written.
+
+        Args:
+            max_solutions: Stop after this many solutions; 0 searches exhaustively
+                (default: the file's ``max_solutions``).
+            seed: Random seed: same seed, same solutions (default: the file's ``seed``).
+            timeout: Seconds for the whole search (default: the file's ``timeout``,
+                else none).
+            record: Keep what :meth:`PlanResult.save` needs to write ``plan.rrd``.
+            progress: Called after every planning iteration (see :class:`PlanProgress`).
+            jobs: Parallel searches; only ``None`` or ``1`` (one search) for now.
+            interrupts: Catch SIGINT/SIGTERM: the first signal stops the search
+                after its current step and the result keeps what was found.
+
+        Returns:
+            The result; ``result.save(out_dir)`` writes the outputs.
+
+        Raises:
+            TaskError: The task cannot be compiled or its tree is invalid.
+            ValueError: ``jobs`` is not 1 or None, or a limit is negative.
+        """
+        from taskc.pipeline.planning import run
+
+        if jobs not in (None, 1):
+            raise ValueError(f"jobs={jobs!r}: parallel planning is not available yet; use 1")
+        if max_solutions is not None and max_solutions < 0:
+            raise ValueError(f"max_solutions={max_solutions}: give 0 (all) or more")
+        if timeout is not None and timeout < 0:
+            raise ValueError(f"timeout={timeout}: give seconds >= 0")
+        if seed is not None and seed < 0:
+            raise ValueError(f"seed={seed}: give an integer >= 0")
+        spec = self.spec
+        return run(
+            self,
+            max_solutions=spec.max_solutions if max_solutions is None else max_solutions,
+            seed=spec.seed if seed is None else seed,
+            timeout=spec.timeout if timeout is None else timeout,
+            record=record,
+            progress=progress,
+            interrupts=interrupts,
+        )
