@@ -38,16 +38,16 @@ if TYPE_CHECKING:
 
 _LAZY = {
     "CheckReport": "taskc.check.report",
-    "Interrupts": "taskc.pipeline",
-    "Motion": "taskc.pipeline",
-    "PlanProgress": "taskc.pipeline",
-    "PlanResult": "taskc.pipeline",
-    "SavedOutputs": "taskc.pipeline",
-    "SceneEdit": "taskc.pipeline",
-    "Solution": "taskc.pipeline",
-    "Task": "taskc.pipeline",
-    "TaskError": "taskc.pipeline",
-    "load": "taskc.pipeline",
+    "Interrupts": "taskc.pipeline.signals",
+    "Motion": "taskc.pipeline.result",
+    "PlanProgress": "taskc.pipeline.task",
+    "PlanResult": "taskc.pipeline.result",
+    "SavedOutputs": "taskc.pipeline.outputs",
+    "SceneEdit": "taskc.pipeline.result",
+    "Solution": "taskc.pipeline.result",
+    "Task": "taskc.pipeline.task",
+    "TaskError": "taskc.pipeline.errors",
+    "load": "taskc.pipeline.task",
 }
 
 __all__ = [*sorted(_LAZY), "__version__", "check"]

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from taskc.cli.common import echo
-from taskc.errors import ConfigError, Diagnostic, TaskcError
+from taskc.errors import Diagnostic
 
 
 def _location(d: Diagnostic) -> str:
@@ -33,25 +33,22 @@ def check(
     Prints a summary per solution followed by its findings. Exit code 0 when
     every checked solution is valid, 1 when one is not or the file is invalid.
     """
-    from taskc.check import check_solution_file
+    from taskc.pipeline import TaskError
+    from taskc.pipeline import check as check_solutions
 
     try:
-        report = check_solution_file(file, solution)
-    except ConfigError as error:
+        report = check_solutions(file, solution=solution)
+    except TaskError as error:
         for d in error.diagnostics:
             echo(_location(d), err=True)
         echo(f"{file}: not checked: the file is invalid", err=True)
         raise typer.Exit(1) from None
-    except TaskcError as error:
-        echo(f"{file}: error: {error}", err=True)
-        raise typer.Exit(1) from None
     except Exception as error:  # a bug, not the file's fault: still no traceback for users
         echo(
-            f"{file}: internal error while checking: {type(error).__name__}: {error}",
-            err=True,
+            f"{file}: internal error while checking: {type(error).__name__}: {error}", err=True
         )
         raise typer.Exit(1) from None
     for line in report.lines():
         echo(line)
-    if not report.ok:
+    if not report.valid:
         raise typer.Exit(1)

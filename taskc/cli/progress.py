@@ -6,7 +6,9 @@ import os
 import shutil
 import time
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Protocol, TextIO
+from typing import TYPE_CHECKING, TextIO
+
+from taskc.pipeline.task import PlanProgress
 
 from taskc.safetext import printable
 
@@ -19,26 +21,12 @@ TreeFormatter = Callable[["Sequence[StageStatistics]", str], str]
 """``(statistics, root name) -> text`` of the stage tree, one line per stage."""
 
 
-class PlannedTask(Protocol):
-    """What progress reports read from a task being planned (``taskc.core.Task``)."""
-
-    @property
-    def name(self) -> str:
-        """The task's name."""
-        ...
-
-    @property
-    def num_solutions(self) -> int:
-        """Full solutions so far."""
-        ...
-
-    def statistics(self) -> list[StageStatistics]:
-        """Per-stage counts, depth first."""
-        ...
+PlannedTask = PlanProgress
+"""What progress reports read from the task being planned (the API's progress callback)."""
 
 
 class Progress:
-    """Base of the progress reports: a task callback, throttled by wall time.
+    """Base of the progress reports: a ``progress`` callback of ``Task.plan``, throttled.
 
     Args:
         stream: Where to write (stderr, so that stdout keeps the results).

@@ -51,23 +51,31 @@ def _check_parameters(file: str, params: Parameters | None) -> None:
         raise TaskError([Diagnostic(file, 0, 0, "", message)])
 
 
-def _validated(file: str, text: str | None) -> tuple[LoadedTask, list[Diagnostic]]:
+def _validated(
+    file: str, text: str | None, root: str | os.PathLike[str] | None = None
+) -> tuple[LoadedTask, list[Diagnostic]]:
     """Parse and validate once; the task and its warnings, or TaskError with every error."""
     from taskc.compiler.validation import load_validated
 
-    loaded, diagnostics = load_validated(file, text)
+    loaded, diagnostics = load_validated(file, text, root=root)
     if loaded is None or errors_only(diagnostics):
         raise TaskError(diagnostics)
     return loaded, diagnostics
 
 
-def load(path: str | os.PathLike[str], *, params: Parameters | None = None) -> Task:
+def load(
+    path: str | os.PathLike[str],
+    *,
+    params: Parameters | None = None,
+    root: str | os.PathLike[str] | None = None,
+) -> Task:
     """Load and validate a task file (read once), as ``taskc validate`` does.
 
     Args:
         path: The task file (``.yaml``).
         params: Values of the task's parameters (reserved: task files have none yet,
             so a non-empty mapping is an error).
+        root: The directory includes must stay in (default: the task file's directory).
 
     Returns:
         The validated task; its warnings are in ``task.warnings``.
@@ -78,7 +86,7 @@ def load(path: str | os.PathLike[str], *, params: Parameters | None = None) -> T
     """
     file = os.fspath(path)
     _check_parameters(file, params)
-    return Task(*_validated(file, None))
+    return Task(*_validated(file, None, root))
 
 
 class Task:

@@ -82,6 +82,12 @@ def _inspect_recording(file: Path, query: str | None) -> list[str]:
         raise ConfigError(
             [Diagnostic(str(file), 0, 0, "", "not a taskc plan recording: it holds no stage tree")]
         )
+    if not summary.complete:
+        message = (
+            "truncated recording: its end (taskc's end marker, rerun's footer) is missing (the run "
+            "writing it was stopped); plan again to replace it"
+        )
+        raise ConfigError([Diagnostic(str(file), 0, 0, "", message)])
     root = summary.task or "task"
     if query is None:
         lines = format_stage_tree(summary.stages, root_name=root).splitlines()

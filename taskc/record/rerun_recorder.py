@@ -53,6 +53,8 @@ ATTEMPT_ENTITY = "attempt/markers"
 """Markers and trail of the attempt at the current ``attempt`` index (cleared at each)."""
 APPLICATION_ID = "taskc"
 TASK_ENTITY = "task"
+END_ENTITY = "task/end"
+"""Logged last (static, JSON in ``recording_end``): a recording without it is truncated."""
 TRAIL_POINTS = 40
 """About how many tool-frame points an attempt's trail is drawn with (its ends always)."""
 IK_TARGET_KINDS = frozenset({"ik_target", "ik", "ik_frame"})
@@ -506,6 +508,10 @@ def record_plan(
         frames = tuple(recorder.solution(i, s) for i, s in enumerate(solutions, 1))
         stages = task.stages()
         num_attempts = recorder.attempts(stages)
+        rec.flush()
+        # Written after everything else is in the file: without it, the file was cut short.
+        end = json.dumps({"solutions": len(solutions), "attempts": num_attempts})
+        rec.log(END_ENTITY, rr.AnyValues(recording_end=end), static=True)
         rec.flush()
     finally:
         rec.disconnect()

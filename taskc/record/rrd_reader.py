@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -86,6 +87,8 @@ class RecordingSummary:
         texts: Every text logged (log lines and documents).
         tree: The stage-tree document.
         blueprint: Whether the file holds a blueprint.
+        complete: Whether taskc's end marker and rerun's footer, both written last, are
+            there (False: the file is truncated).
     """
 
     path: Path
@@ -100,6 +103,7 @@ class RecordingSummary:
     texts: list[str] = field(default_factory=list)
     tree: str = ""
     blueprint: bool = False
+    complete: bool = False
 
     def mesh_links(self) -> set[str]:
         """The robot links whose visual meshes are in the recording."""
@@ -115,6 +119,11 @@ def _error(file: str, message: str) -> ConfigError:
 
 
 def _open(path: str | os.PathLike[str]) -> Any:
+    return _open_with_footer(path)[0]
+
+
+def _open_with_footer(path: str | os.PathLike[str]) -> tuple[Any, bool]:
+    """The reader, and whether the file ends with rerun's footer (written when it is closed)."""
     file = os.fspath(path)
     if not os.path.exists(file):
         raise _error(file, "file not found")
@@ -123,13 +132,16 @@ def _open(path: str | os.PathLike[str]) -> Any:
     from rerun.chunk import RrdReader
 
     try:
-        reader = RrdReader(file)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            reader = RrdReader(file)
+        footer = not any("no footer" in str(w.message) for w in caught)
         recordings = reader.recordings()
     except (RuntimeError, ValueError, OSError) as exc:
         raise _error(file, f"not a rerun recording (.rrd): {exc}") from None
     if not recordings:
         raise _error(file, "holds no recording (a blueprint-only or empty .rrd)")
-    return reader
+    return reader, footer
 
 
 def check_recording(path: str | os.PathLike[str]) -> None:
@@ -154,7 +166,7 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
     Raises:
         ConfigError: The file is missing, unreadable or not a rerun recording.
     """
-    reader = _open(path)
+    reader, footer = _open_with_footer(path)
     file = os.fspath(path)
     summary = RecordingSummary(Path(file))
     summary.application_id = reader.recordings()[0].application_id
@@ -200,6 +212,8 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
                     kind=str(row.get("kind", "")),
                 )
                 stage_rows.append((int(row.get("order", len(stage_rows))), counts))
+        if footer and any(cell for cell in data.get("recording_end", [])):
+            summary.complete = True
         for cell in data.get("summary", []):
             for text in _strings(cell):
                 info = json.loads(text)

@@ -17,7 +17,7 @@ from typer.testing import CliRunner, Result
 
 from taskc.check import check_solution_file
 from taskc.cli.app import app
-from taskc.cli.cmd_plan import out_dir_problem, slug
+from taskc.pipeline.outputs import out_dir_problem, slug
 from taskc.cli.progress import PlannedTask, Progress
 from taskc.record.solution_file import SceneChangeSegment, read_solution_file
 
