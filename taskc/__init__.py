@@ -21,20 +21,18 @@ from typing import TYPE_CHECKING, Any
 __version__ = "0.1.0"
 
 if TYPE_CHECKING:
-    from taskc.check.report import CheckReport
-    from taskc.pipeline import (
-        Interrupts,
-        Motion,
-        PlanProgress,
-        PlanResult,
-        SavedOutputs,
-        SceneEdit,
-        Solution,
-        Task,
-        TaskError,
-        load,
-    )
+    from taskc.check.report import CheckReport as CheckReport
+    from taskc.pipeline import Interrupts as Interrupts
+    from taskc.pipeline import Motion as Motion
+    from taskc.pipeline import PlanProgress as PlanProgress
+    from taskc.pipeline import PlanResult as PlanResult
+    from taskc.pipeline import SavedOutputs as SavedOutputs
+    from taskc.pipeline import SceneEdit as SceneEdit
+    from taskc.pipeline import Solution as Solution
+    from taskc.pipeline import Task as Task
+    from taskc.pipeline import TaskError as TaskError
     from taskc.pipeline import check as check
+    from taskc.pipeline import load as load
 
 _LAZY = {
     "CheckReport": "taskc.check.report",

@@ -5,7 +5,13 @@ from __future__ import annotations
 import os
 
 from taskc.errors import Diagnostic
-from taskc.spec.validate import Check, LoadedTask, load_and_validate, registered_checks, validate_file
+from taskc.spec.validate import (
+    Check,
+    LoadedTask,
+    load_and_validate,
+    registered_checks,
+    validate_file,
+)
 
 
 def all_checks() -> list[Check]:

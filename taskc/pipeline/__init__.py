@@ -12,12 +12,20 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from taskc.pipeline.check import check
-    from taskc.pipeline.errors import TaskError
-    from taskc.pipeline.outputs import SavedOutputs
-    from taskc.pipeline.result import Motion, PlanResult, SceneEdit, Segment, Solution, Status
-    from taskc.pipeline.signals import Interrupts
-    from taskc.pipeline.task import PlanProgress, ProgressCallback, Task, load
+    from taskc.pipeline.check import check as check
+    from taskc.pipeline.errors import TaskError as TaskError
+    from taskc.pipeline.outputs import SavedOutputs as SavedOutputs
+    from taskc.pipeline.result import Motion as Motion
+    from taskc.pipeline.result import PlanResult as PlanResult
+    from taskc.pipeline.result import SceneEdit as SceneEdit
+    from taskc.pipeline.result import Segment as Segment
+    from taskc.pipeline.result import Solution as Solution
+    from taskc.pipeline.result import Status as Status
+    from taskc.pipeline.signals import Interrupts as Interrupts
+    from taskc.pipeline.task import PlanProgress as PlanProgress
+    from taskc.pipeline.task import ProgressCallback as ProgressCallback
+    from taskc.pipeline.task import Task as Task
+    from taskc.pipeline.task import load as load
 
 _MODULES = {
     "check": "check",

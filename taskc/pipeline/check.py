@@ -45,4 +45,6 @@ def check(
             return check_document(document, base_dir=folder, solution=solution)
         return check_solution_file(target, solution)
     except TaskcError as error:
-        raise TaskError.of(error, "" if isinstance(target, PlanResult) else os.fspath(target))
+        raise TaskError.of(
+            error, "" if isinstance(target, PlanResult) else os.fspath(target)
+        ) from None

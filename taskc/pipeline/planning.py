@@ -32,9 +32,7 @@ def _search(
         with interrupts.planning(core.preempt):
             status = core.plan(max_solutions, timeout)
     except InitError as error:
-        raise TaskError(
-            [Diagnostic(file, 0, 0, p, m) for p, m in error.errors]
-        ) from None
+        raise TaskError([Diagnostic(file, 0, 0, p, m) for p, m in error.errors]) from None
     except KeyboardInterrupt:
         if not interrupts.received:
             raise  # not ours: the caller asked for no signal handling

@@ -178,16 +178,21 @@ class PlanResult:
     @property
     def found(self) -> int:
         """Solutions found (may exceed ``len(solutions)`` when capped by ``max_solutions``)."""
-        return self.compiled.task.num_solutions if self.compiled is not None else len(self.solutions)
+        return (
+            self.compiled.task.num_solutions if self.compiled is not None else len(self.solutions)
+        )
 
     def stage_tree(self) -> str:
         """The per-stage tree ``taskc plan`` prints (solutions, failures, time per stage)."""
-        from taskc.record.stage_tree import format_stage_tree
+        from taskc.record.stage_tree import StageCounts, format_stage_tree
 
         if self.compiled is not None:
             core = self.compiled.task
             return format_stage_tree(core.statistics(), root_name=core.name)
-        return format_stage_tree(self.statistics.stages, root_name=self.document.task)
+        rows = [
+            StageCounts(s.path, s.solutions, s.failures, s.time_s) for s in self.statistics.stages
+        ]
+        return format_stage_tree(rows, root_name=self.document.task)
 
     def summary(self) -> str:
         """The one-line summary ``taskc plan`` prints, e.g. ``3 solutions in 1.20 s (best ...)``."""

@@ -65,6 +65,7 @@ class Interrupts:
         return None if self.signum is None else 128 + self.signum
 
     def __call__(self, signum: int, frame: FrameType | None) -> None:
+        """The signal handler: record ``signum``, then act as the current phase says."""
         self.received.append(signum)
         if self._mode == "abort":
             raise KeyboardInterrupt
@@ -124,4 +125,3 @@ class Interrupts:
         finally:
             if main:
                 signal.pthread_sigmask(signal.SIG_UNBLOCK, self.signals)
-

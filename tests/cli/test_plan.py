@@ -17,8 +17,8 @@ from typer.testing import CliRunner, Result
 
 from taskc.check import check_solution_file
 from taskc.cli.app import app
-from taskc.pipeline.outputs import out_dir_problem, slug
 from taskc.cli.progress import PlannedTask, Progress
+from taskc.pipeline.outputs import out_dir_problem, slug
 from taskc.record.solution_file import SceneChangeSegment, read_solution_file
 
 TASKS = Path(__file__).parent / "tasks"
