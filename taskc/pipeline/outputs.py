@@ -104,16 +104,20 @@ def _temporary(out: Path, name: str) -> Path:
     return Path(path)
 
 
-def _record(result: PlanResult, target: Path, interrupts: Interrupts) -> tuple[float, list[str]]:
-    """Record into ``target``; returns (seconds, notes); an empty or partial one is removed."""
+def _record(
+    result: PlanResult, out: Path, interrupts: Interrupts, temporaries: list[Path]
+) -> tuple[Path | None, float, list[str]]:
+    """Record into a temporary file; (it or None, seconds, notes); a partial one is removed."""
     assert result.compiled is not None
     compiled = result.compiled
     try:
         from taskc.record.rerun_recorder import record_plan
     except ImportError as exc:
-        return 0.0, [f"note: no recording written ({exc})"]
+        return None, 0.0, [f"note: no recording written ({exc})"]
     try:
         with interrupts.abortable():
+            target = _temporary(out, RECORDING_FILE)
+            temporaries.append(target)
             info = record_plan(
                 target,
                 robot=compiled.robot,
@@ -122,10 +126,10 @@ def _record(result: PlanResult, target: Path, interrupts: Interrupts) -> tuple[f
                 planning_time_s=result.planning_time_s,
             )
     except KeyboardInterrupt:
-        return 0.0, ["note: recording interrupted: no plan.rrd written"]
+        return None, 0.0, ["note: recording interrupted: no plan.rrd written"]
     except Exception as exc:  # the plan is written; a broken recording must not hide it
-        return 0.0, [f"warning: recording failed: {type(exc).__name__}: {exc}"]
-    return info.seconds, []
+        return None, 0.0, [f"warning: recording failed: {type(exc).__name__}: {exc}"]
+    return target, info.seconds, []
 
 
 def save(result: PlanResult, out: Path, interrupts: Interrupts | None = None) -> SavedOutputs:
@@ -159,11 +163,7 @@ def save(result: PlanResult, out: Path, interrupts: Interrupts | None = None) ->
         recorded: Path | None = None
         seconds = 0.0
         if result.record and result.compiled is not None:
-            recorded = _temporary(out, RECORDING_FILE)
-            temporaries.append(recorded)
-            seconds, notes = _record(result, recorded, flag)
-            if notes:
-                recorded = None
+            recorded, seconds, notes = _record(result, out, flag, temporaries)
         with flag.blocked():
             if recorded is not None:
                 size = recorded.stat().st_size
