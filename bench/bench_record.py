@@ -24,13 +24,13 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def planned_pick_place(seed: int) -> tuple[Any, Any, Any, float]:
     """``(task, robot, start scene, planning seconds)`` of pick_place with 10 solutions."""
-    from taskc.compiler.build import compile_task
-    from taskc.spec.validate import load_task
+    import taskc
 
-    compiled = compile_task(load_task(ROOT / "tasks" / "pick_place.yaml"), seed=seed)
-    t0 = time.perf_counter()
-    compiled.task.plan(max_solutions=10, timeout=120)
-    return compiled.task, compiled.robot, compiled.start_scene, time.perf_counter() - t0
+    task = taskc.load(ROOT / "tasks" / "pick_place.yaml")
+    result = task.plan(max_solutions=10, seed=seed, timeout=120, record=True)
+    compiled = result.compiled
+    assert compiled is not None
+    return compiled.task, compiled.robot, compiled.start_scene, result.planning_time_s
 
 
 def planned_synthetic() -> tuple[Any, Any, Any, float]:

@@ -147,6 +147,8 @@ class PlanResult:
         seed: The seed planning used.
         signal: The signal that interrupted planning, or None.
         record: Whether :meth:`save` writes the ``plan.rrd`` recording too.
+        compiled: The planned stage tree, robot and start scene (for recorders and
+            introspection; ``compiled.task`` is the core task).
     """
 
     task: Task

@@ -82,3 +82,34 @@ def test_show_output_in_the_doc_is_current() -> None:
     result = CliRunner().invoke(app, ["show", str(task)])
     assert result.exit_code == 0
     assert shown.group(1) == result.stdout
+
+
+def _snippet(first_line: str) -> str:
+    return next(text for kind, text in blocks() if kind == "yaml" and text.startswith(first_line))
+
+
+@pytest.mark.slow
+def test_the_plugin_example_defines_its_stage_and_plans(snippets: Path) -> None:
+    import taskc
+
+    path = snippets / "pour.yaml"
+    path.write_text(_snippet("task: pour\n"), encoding="utf-8")
+    result = taskc.load(path).plan(seed=0)
+    assert result.status == "solved"
+    [motion] = result.solutions[0].motions
+    assert motion.stage == "pour"
+    column = motion.joint_names.index("panda_joint7")
+    turned = motion.positions[-1, column] - motion.positions[0, column]
+    assert turned == pytest.approx(1.2, abs=1e-6)
+    assert taskc.check(result).valid
+
+
+@pytest.mark.slow
+def test_the_pick_and_place_templates_example_plans(snippets: Path) -> None:
+    import taskc
+
+    path = snippets / "templates.yaml"
+    path.write_text(_snippet("task: pick and place with templates\n"), encoding="utf-8")
+    result = taskc.load(path).plan(max_solutions=1, seed=0)
+    assert result.status == "solved", result.failure
+    assert taskc.check(result).valid

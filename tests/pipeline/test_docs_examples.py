@@ -1,4 +1,4 @@
-"""Every Python example in docs/ runs, as written, in a fresh interpreter."""
+"""Every Python example in docs/ (and the README) runs, as written, in a fresh interpreter."""
 
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ FILE_BLOCK = re.compile(r"^```\w+\n# file: (\S+)\n(.*?)^```$", re.S | re.M)
 def examples() -> list[tuple[str, int, str]]:
     """``(doc, number, code)`` of every python block that is not a file to write."""
     found = []
-    for doc in sorted((ROOT / "docs").glob("*.md")):
+    for doc in [*sorted((ROOT / "docs").glob("*.md")), ROOT / "README.md"]:
         for i, code in enumerate(BLOCK.findall(doc.read_text(encoding="utf-8"))):
             if not code.startswith("# file: "):
                 found.append((doc.name, i, code))
@@ -28,7 +28,8 @@ def examples() -> list[tuple[str, int, str]]:
 def run(doc: str, code: str, folder: Path) -> subprocess.CompletedProcess[str]:
     """Run ``code`` in ``folder`` beside the repository's tasks/ and the doc's ``# file:`` files."""
     (folder / "tasks").symlink_to(ROOT / "tasks")
-    for name, text in FILE_BLOCK.findall((ROOT / "docs" / doc).read_text(encoding="utf-8")):
+    source = ROOT / doc if doc == "README.md" else ROOT / "docs" / doc
+    for name, text in FILE_BLOCK.findall(source.read_text(encoding="utf-8")):
         (folder / name).write_text(f"# file: {name}\n{text}", encoding="utf-8")
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), str(folder)])}
     return subprocess.run(
@@ -44,7 +45,7 @@ def run(doc: str, code: str, folder: Path) -> subprocess.CompletedProcess[str]:
 
 def test_the_docs_have_python_examples() -> None:
     docs = {doc for doc, _, _ in examples()}
-    assert {"python-api.md", "introspection.md", "solution-format.md"} <= docs
+    assert {"python-api.md", "introspection.md", "solution-format.md", "README.md"} <= docs
 
 
 @pytest.mark.slow
