@@ -114,10 +114,14 @@ def _record(
         from taskc.record.rerun_recorder import record_plan
     except ImportError as exc:
         return None, 0.0, [f"note: no recording written ({exc})"]
+    with interrupts.deferred():  # the temporary file is always known, so always removed
+        target = _temporary(out, RECORDING_FILE)
+        temporaries.append(target)
+        signals = len(interrupts.received)
     try:
         with interrupts.abortable():
-            target = _temporary(out, RECORDING_FILE)
-            temporaries.append(target)
+            if len(interrupts.received) > signals:  # one came while creating the file
+                raise KeyboardInterrupt
             info = record_plan(
                 target,
                 robot=compiled.robot,

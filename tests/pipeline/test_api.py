@@ -199,15 +199,9 @@ def test_check_of_an_invalid_file_is_a_task_error(tmp_path: Path) -> None:
 # ---------------------------------------------------------------- the CLI is the API
 
 
-def _one_solution(file: Path) -> list[str]:
-    """``-n 1`` unless the file searches exhaustively on purpose (max_solutions: 0)."""
-    return [] if taskc.load(file).spec.max_solutions == 0 else ["--max-solutions", "1"]
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("file", TASKS, ids=[f.name for f in TASKS])
 def test_cli_and_api_write_the_same_solution_file(file: Path, tmp_path: Path) -> None:
-    limit = _one_solution(file)
     done = subprocess.run(
         [
             sys.executable,
@@ -218,7 +212,8 @@ def test_cli_and_api_write_the_same_solution_file(file: Path, tmp_path: Path) ->
             "--seed",
             "7",
             "--no-record",
-            *limit,
+            "--max-solutions",
+            "1",
             "--out",
             str(tmp_path / "cli"),
         ],
@@ -228,7 +223,7 @@ def test_cli_and_api_write_the_same_solution_file(file: Path, tmp_path: Path) ->
         check=False,
     )
     assert done.returncode in (0, 3), done.stderr
-    result = taskc.load(file).plan(seed=7, max_solutions=1 if limit else None)
+    result = taskc.load(file).plan(seed=7, max_solutions=1)
     result.save(tmp_path / "api")
     cli = (tmp_path / "cli" / "solution.json").read_text()
     api = (tmp_path / "api" / "solution.json").read_text()
