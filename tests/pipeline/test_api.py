@@ -228,3 +228,50 @@ def test_cli_and_api_write_the_same_solution_file(file: Path, tmp_path: Path) ->
     cli = (tmp_path / "cli" / "solution.json").read_text()
     api = (tmp_path / "api" / "solution.json").read_text()
     assert without_timing(api) == without_timing(cli)
+
+
+# ---------------------------------------------------------------- saving and signals
+
+
+@pytest.mark.slow
+def test_interrupts_stop_the_search_and_keep_what_was_found(tmp_path: Path) -> None:
+    import os
+    import signal
+
+    from tests.cli.test_plan import connect_task
+
+    task = taskc.load(connect_task(tmp_path / "twenty.yaml", 20))
+
+    def press_ctrl_c(planned: taskc.PlanProgress) -> None:
+        if planned.num_solutions == 1:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    with taskc.Interrupts() as interrupts:
+        result = task.plan(max_solutions=0, progress=press_ctrl_c, interrupts=interrupts)
+        saved = result.save(tmp_path / "out", interrupts=interrupts)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert interrupts.exit_code == 130 and result.signal == signal.SIGINT
+    assert result.status == "interrupted" and 1 <= len(result.solutions) < 20
+    assert "before it was interrupted" in result.summary()
+    assert saved.solution is not None and taskc.check(saved.solution).valid
+
+
+@pytest.mark.slow
+def test_saving_without_a_recording_removes_a_stale_one(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "plan.rrd").write_bytes(b"an earlier run's recording")
+    saved = taskc.load(CLI_TASKS / "tiny.yaml").plan().save(out)
+    assert not (out / "plan.rrd").exists()
+    assert saved.notes == (f"note: removed {out / 'plan.rrd'} of an earlier run",)
+    assert sorted(p.name for p in out.iterdir()) == ["solution.json"]
+
+
+@pytest.mark.slow
+def test_saving_into_a_file_is_a_task_error(tmp_path: Path) -> None:
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x\n")
+    result = taskc.load(CLI_TASKS / "tiny.yaml").plan()
+    with pytest.raises(taskc.TaskError) as caught:
+        result.save(blocker)
+    assert caught.value.diagnostics[0].message == f"'{blocker}' exists and is not a directory"
