@@ -48,16 +48,17 @@ def show(
     """
     from taskc.compiler.interfaces import resolve
     from taskc.compiler.tree import expand
-    from taskc.compiler.validation import validate_task_file
-    from taskc.spec import load_task
+    from taskc.pipeline import TaskError, load
 
-    diagnostics = validate_task_file(file, root=root)
-    for d in diagnostics:
+    try:
+        task = load(file, root=root)  # the file is read once
+    except TaskError as error:
+        for d in error.diagnostics:
+            echo(str(d), err=True)
+        raise typer.Exit(1) from None
+    for d in task.warnings:
         echo(str(d), err=True)
-    if any(d.severity == "error" for d in diagnostics):
-        raise typer.Exit(1)
-    loaded = load_task(file, root=root)
-    res = resolve(expand(loaded.spec))
+    res = resolve(expand(task.spec))
     for line in align(render(res, res.root)):
         echo(line)
     echo(f"\ninterfaces: {res.sequence(res.root)}")

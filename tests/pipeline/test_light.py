@@ -63,7 +63,8 @@ def hook(event, args):
 sys.addaudithook(hook)
 from taskc.cli.app import app
 try:
-    app(["plan", sys.argv[1], "--no-record", "--out", sys.argv[2], "-n", "1"])
+    app(sys.argv[3:] + [sys.argv[1]] + (["--no-record", "--out", sys.argv[2], "-n", "1"]
+        if sys.argv[3] == "plan" else []))
 except SystemExit as exit:
     assert exit.code in (0, None), exit.code
 import json
@@ -73,8 +74,14 @@ print(json.dumps(sorted(counts.values())))
 
 def test_plan_opens_the_task_file_once(tmp_path: Path) -> None:
     task = ROOT / "tasks" / "merger.yaml"
-    assert json.loads(_run(OPENS, str(task), str(tmp_path / "out"))) == [1]
+    assert json.loads(_run(OPENS, str(task), str(tmp_path / "out"), "plan")) == [1]
     assert (tmp_path / "out" / "solution.json").is_file()
+
+
+def test_show_and_validate_open_the_task_file_once(tmp_path: Path) -> None:
+    task = ROOT / "tasks" / "pick_place.yaml"
+    for command in ("show", "validate"):
+        assert json.loads(_run(OPENS, str(task), str(tmp_path), command)) == [1], command
 
 
 def test_the_import_benchmark_runs() -> None:
