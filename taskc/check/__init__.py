@@ -37,7 +37,7 @@ class _CallableModule(types.ModuleType):
     """
 
     def __call__(self, target: Any, *, solution: int | None = None) -> CheckReport:
-        from taskc.pipeline.check import check
+        from taskc.pipeline.verify import check
 
         return check(target, solution=solution)
 

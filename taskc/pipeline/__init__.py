@@ -12,7 +12,6 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
-    from taskc.pipeline.check import check as check
     from taskc.pipeline.errors import TaskError as TaskError
     from taskc.pipeline.outputs import SavedOutputs as SavedOutputs
     from taskc.pipeline.result import Motion as Motion
@@ -26,9 +25,10 @@ if TYPE_CHECKING:
     from taskc.pipeline.task import ProgressCallback as ProgressCallback
     from taskc.pipeline.task import Task as Task
     from taskc.pipeline.task import load as load
+    from taskc.pipeline.verify import check as check
 
 _MODULES = {
-    "check": "check",
+    "check": "verify",
     "TaskError": "errors",
     "SavedOutputs": "outputs",
     "Motion": "result",

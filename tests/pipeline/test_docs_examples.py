@@ -12,6 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 BLOCK = re.compile(r"^```python\n(.*?)^```$", re.S | re.M)
+TESTED_ELSEWHERE = {"export.md": "tests/export/test_docs.py runs it after the doc's commands"}
 FILE_BLOCK = re.compile(r"^```\w+\n# file: (\S+)\n(.*?)^```$", re.S | re.M)
 
 
@@ -20,7 +21,7 @@ def examples() -> list[tuple[str, int, str]]:
     found = []
     for doc in [*sorted((ROOT / "docs").glob("*.md")), ROOT / "README.md"]:
         for i, code in enumerate(BLOCK.findall(doc.read_text(encoding="utf-8"))):
-            if not code.startswith("# file: "):
+            if not code.startswith("# file: ") and doc.name not in TESTED_ELSEWHERE:
                 found.append((doc.name, i, code))
     return found
 

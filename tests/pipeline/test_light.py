@@ -44,11 +44,16 @@ def test_loading_a_task_loads_no_planner_timing_or_recorder() -> None:
 
 def test_check_is_the_package_and_the_function() -> None:
     code = (
-        "import taskc, taskc.check\n"
+        "import sys, taskc, taskc.check\n"
         "from taskc.check import check_solution_file\n"
-        "print(callable(taskc.check), taskc.check is __import__('sys').modules['taskc.check'])\n"
+        "try:\n"
+        "    taskc.check('nope.json')\n"
+        "except taskc.TaskError as error:\n"
+        "    assert error.diagnostics[0].message == 'file not found'\n"
+        "from taskc.pipeline import check\n"
+        "print(callable(taskc.check), taskc.check is sys.modules['taskc.check'], callable(check))\n"
     )
-    assert _run(code) == "True True"
+    assert _run(code) == "True True True"
 
 
 OPENS = """
