@@ -44,9 +44,7 @@ def check(
         echo(f"{file}: not checked: the file is invalid", err=True)
         raise typer.Exit(1) from None
     except Exception as error:  # a bug, not the file's fault: still no traceback for users
-        echo(
-            f"{file}: internal error while checking: {type(error).__name__}: {error}", err=True
-        )
+        echo(f"{file}: internal error while checking: {type(error).__name__}: {error}", err=True)
         raise typer.Exit(1) from None
     for line in report.lines():
         echo(line)

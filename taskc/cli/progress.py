@@ -9,7 +9,6 @@ from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, TextIO
 
 from taskc.pipeline.task import PlanProgress
-
 from taskc.safetext import printable
 
 if TYPE_CHECKING:
