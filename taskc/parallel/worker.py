@@ -23,7 +23,18 @@ from taskc.parallel.wire import dump_reply, load_job
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 
-__all__ = ["serve"]
+__all__ = ["one_thread_numerics", "serve"]
+
+
+def one_thread_numerics() -> None:
+    """Limit BLAS and OpenMP to one thread in this process: the processes are the parallelism.
+
+    Idle BLAS threads spin; with a pool of them in every worker on every core the
+    workers slow each other down (measured: each job took 1.5× as long).
+    """
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(limits=1)
 
 
 _PARENT_CHECK_S = 1.0
@@ -48,6 +59,7 @@ def serve(
     """
     for other in inherited:
         other.close()
+    one_thread_numerics()
     parent = os.getppid()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the scheduler's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
