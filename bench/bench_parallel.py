@@ -72,9 +72,8 @@ def main() -> None:
         print(
             f"| {label} (solutions {counts}) | {' | '.join(cells)} | {speedup:.2f}× |", flush=True
         )
-    print(
-        f"\npeak memory of one worker (pick_place): {_worker_memory(ROOT / ROWS['pick10'][0]):.0f} MB"
-    )
+    memory = _worker_memory(ROOT / ROWS["pick10"][0])
+    print(f"\npeak memory of one worker (pick_place): {memory:.0f} MB")
 
 
 if __name__ == "__main__":
