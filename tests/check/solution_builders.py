@@ -131,6 +131,25 @@ def through_table(robot: RobotModel) -> SolutionDocument:
     return document(robot, scene, start, [segment], task="through table")
 
 
+def past_a_post(robot: RobotModel) -> SolutionDocument:
+    """A wide swing of joint 1 in three waypoints; a small post stands between two of them.
+
+    The post is where the hand passes a quarter of the way along the line from
+    the first waypoint to the second: no waypoint touches it, the motion does.
+    """
+    start = robot.state("ready")
+    swing = np.array([1.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    goal = with_arm(robot, start, arm_values(robot, start) + swing)
+    a, b = arm_values(robot, start), arm_values(robot, goal)
+    segment = cosine_motion(robot, "swing", ARM, a, b, dt=10.0)  # three waypoints
+    between = robot.fk(with_arm(robot, start, a + 0.25 * (b - a)), "panda_hand").translation
+    post = CollisionObject(
+        "post", Box((0.02, 0.02, 0.02)), pin.XYZQUATToSE3([*between, 0, 0, 0, 1])
+    )
+    scene = PlanningScene(robot, start, [post])
+    return document(robot, scene, start, [segment], task="past a post")
+
+
 # ------------------------------------------------------------------- pick-like
 
 

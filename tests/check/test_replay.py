@@ -127,6 +127,18 @@ def test_a_trajectory_through_the_table_is_found(panda):
     assert 0.0 < first < report.solutions[0].duration_s
 
 
+def test_a_collision_only_between_waypoints_is_found(panda):
+    document = build.past_a_post(panda)
+    segment = document.solutions[0].segments[0]
+    assert len(segment.points) == 3
+    waypoint_times = [p.t for p in segment.points]
+    report = check(document)
+    collisions = [f for f in report.findings if f.kind == "collision"]
+    assert "panda_hand collides with post" in [f.message for f in collisions]
+    assert all(f.time is not None and f.time not in waypoint_times for f in collisions)
+    assert all(0.0 < f.time < waypoint_times[1] for f in collisions if f.time is not None)
+
+
 def test_an_attached_object_hitting_an_obstacle_is_found(panda):
     report = check(build.pick(panda, obstacle=True))
     assert [(f.segment, f.stage, f.message) for f in report.findings] == [

@@ -182,6 +182,20 @@ def test_propagate_from_parallel_container_multiple_paths() -> None:
     assert bwd.runs == 1
 
 
+@pytest.mark.parametrize("first_fails", [True, False])
+def test_a_failing_alternative_leaves_the_state_to_its_enabled_sibling(first_fails: bool) -> None:
+    # GEN{0} -> Alternatives[FWD{inf}, FWD{0}]: the failure disables one internal
+    # copy of the generator's state; the other copy is enabled, so the state stays.
+    children = [ForwardMockup([INF]), ForwardMockup([0])]
+    t = pruned(
+        GeneratorMockup([0]),
+        Alternatives("alt", children if first_fails else children[::-1]),
+    )
+    assert t.plan()
+    assert t.num_solutions == 1
+    assert costs(t) == [0]
+
+
 def test_two_connects() -> None:
     t = pruned(
         GeneratorMockup([0]),

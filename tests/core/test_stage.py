@@ -47,3 +47,13 @@ def test_mark_as_failure_prepends_the_reason() -> None:
     assert s.comment == "collision, tried"
     s.add_comment("cost note")
     assert s.comment == "collision, tried (cost note)"
+
+
+def test_equal_cost_solutions_keep_their_order_of_arrival() -> None:
+    gen = GeneratorMockup([2, 1, 3, 1, 2, 1])
+    arrived: list[Solution] = []
+    gen.add_solution_callback(arrived.append)
+    assert Task(stages=[gen]).plan()
+    assert [s.cost for s in gen.solutions] == [1, 1, 1, 2, 2, 3]
+    expected = sorted(arrived, key=lambda s: s.cost)  # a stable sort
+    assert [id(s) for s in gen.solutions] == [id(s) for s in expected]

@@ -53,6 +53,20 @@ def test_same_seed_same_trajectory():
     assert np.array_equal(generator.trajectory.positions, generator_again.trajectory.positions)
 
 
+def test_another_seed_gives_another_ompl_path():
+    # Unsimplified, so the path is OMPL's own: the seed must reach the planner.
+    start, goal = around_the_box()[3]
+    scene = box_scene().with_state(start)
+    solver = OmplSolver(OmplSettings(simplify=False))
+    paths = [solver.plan(scene, goal, GROUP, 2.0, rng=seed) for seed in (5, 5, 6, 7)]
+    assert all(p.success for p in paths), [p.comment for p in paths]
+    first, again, *others = (p.trajectory.positions for p in paths)
+    assert np.array_equal(first, again)
+    assert all(o.shape != first.shape or not np.allclose(o, first) for o in others), (
+        "seeds 6 and 7 planned the same path as seed 5"
+    )
+
+
 def test_pose_goal_uses_a_goal_set_of_ik_solutions():
     robot = panda()
     start, goal = around_the_box()[4]

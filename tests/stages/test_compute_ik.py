@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -280,6 +281,22 @@ def test_same_seed_same_solutions(pick_scene: PlanningScene) -> None:
     assert len(first) == 3 and first == run(7)
 
 
+def test_kept_solutions_are_min_solution_distance_apart(pick_scene: PlanningScene) -> None:
+    def gaps(distance: float) -> list[float]:
+        gen = GeneratePose("pose", "current state", pose=FramePose("world", at(0.4, 0.2, 0.4)))
+        ik = ComputeIK(
+            "IK", gen, eef="hand", max_ik_solutions=6, min_solution_distance=distance, timeout=2.0
+        )
+        _ik_task(pick_scene, ik).plan()
+        arm = pick_scene.robot.group("panda_arm").joint_indices
+        states = [q[arm] for q in _solutions_states(ik)]
+        assert len(states) >= 2
+        return [solution_distance(a, b) for a, b in itertools.combinations(states, 2)]
+
+    assert min(gaps(3.0)) >= 3.0
+    assert min(gaps(0.1)) < 3.0  # so the larger distance is what keeps them apart
+
+
 def test_forwarded_properties_reach_the_ik_state(pick_scene: PlanningScene) -> None:
     gen = GenerateGraspPose(
         "gen",
@@ -298,7 +315,8 @@ def test_forwarded_properties_reach_the_ik_state(pick_scene: PlanningScene) -> N
         ik_frame=IKFrame("tcp"),
         ignore_collisions=True,
     )
-    _ik_task(pick_scene, ik).plan()
+    assert _ik_task(pick_scene, ik).plan()
+    assert ik.solutions
     for solution in ik.solutions:
         assert solution.end is not None
         assert solution.end.properties == {"grasp": "close", "pregrasp": "open"}
