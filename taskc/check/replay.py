@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -106,6 +106,7 @@ class _Replay:
         self.document = document
         self.robot = robot
         self.base_dir = base_dir
+        self.file = file
         self.options = options
         names = robot.joint_names
         index = {n: i for i, n in enumerate(names)}
@@ -151,6 +152,15 @@ class _Replay:
         if solution.start is not None:  # the solution's own start state
             q[self.order] = solution.start.positions
             scene = scene.with_state(q)
+        if solution.scene is not None:  # the solution's own start scene
+            scene = scene_from_dict(
+                self.robot,
+                solution.scene,
+                q,
+                path=f"solutions[{number}].scene",
+                base_dir=self.base_dir,
+                file=self.file,
+            )
         velocity: FloatArray | None = np.zeros_like(q)
         tracker = CollisionTracker()
         start_issues = check_positions(np.zeros(1), q[None], self.limits, opts.position_tolerance)
@@ -170,7 +180,9 @@ class _Replay:
                     scene.with_state(q), segment.scene_change, opts, path, self.base_dir
                 )
                 issues: list[Issue] = [(None, k, m) for k, m in problems]
-                issues += [(t, "collision", m) for t, m in tracker.check(scene, [None], q[None])]
+                if not _same_edit_continues(solution.segments, j):
+                    found = tracker.check(scene, [None], q[None])
+                    issues += [(t, "collision", m) for t, m in found]
                 add(j, segment.stage, issues)
                 continue
             motions += 1
@@ -274,6 +286,23 @@ class _Replay:
             dense_t = np.interp(dense_t, np.arange(len(times), dtype=float), times)
         issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
         return issues, states[-1].copy(), end_velocity
+
+
+def _same_edit_continues(segments: Sequence[object], j: int) -> bool:
+    """Whether segment ``j + 1`` is another scene change of segment ``j``'s stage.
+
+    One stage's scene changes (a ``modify_scene`` that adds, attaches and allows)
+    are one edit, as a planning-scene diff is in MoveIt: the scene is
+    collision-checked after the last of them, not between them.
+    """
+    if j + 1 >= len(segments):
+        return False
+    this, following = segments[j], segments[j + 1]
+    return (
+        isinstance(this, SceneChangeSegment)
+        and isinstance(following, SceneChangeSegment)
+        and following.stage == this.stage
+    )
 
 
 def check_document(

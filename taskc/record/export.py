@@ -44,6 +44,7 @@ __all__ = [
     "export_solutions",
     "export_statistics",
     "robot_reference",
+    "solution_scene",
     "solution_segments",
     "stage_label",
     "trajectory_segment",
@@ -224,6 +225,21 @@ def solution_start(solution: Solution, start_scene: PlanningScene) -> StartState
     return StartState.from_array(q)
 
 
+def solution_scene(solution: Solution, start_scene: PlanningScene) -> PlanningScene | None:
+    """The scene ``solution`` starts in, if its objects or collisions are not the start scene's.
+
+    A task planned backward from its current state through a scene change (an
+    object added backward: MTC's ``test_bw_add_object``) starts in a scene
+    without that object; MTC's solution has that scene as its start scene, and
+    so does the file (else None: the file's scene).
+    """
+    first = next(iter(solution.sub_trajectories()), None)
+    scene = _scene(first.start) if first is not None else None
+    if scene is None or not scene_changes(start_scene.with_state(scene.q), scene):
+        return None
+    return scene
+
+
 def export_statistics(task: ExportableTask, planning_time_s: float) -> Statistics:
     """The run's statistics: planning wall time and per-stage counts (root path ``""``)."""
     stages = [
@@ -275,15 +291,7 @@ def export_solutions(
     solutions = list(task.solutions)
     if max_solutions is not None:
         solutions = solutions[: max(0, max_solutions)]
-    planned = [
-        PlannedSolution.from_segments(
-            solution_segments(s, robot, start_scene, task_name),
-            cost=float(s.cost),
-            comment=s.comment,
-            start=solution_start(s, start_scene),
-        )
-        for s in solutions
-    ]
+    planned = [_planned(s, robot, start_scene, task_name) for s in solutions]
     return SolutionDocument(
         task=task_name,
         seed=seed,
@@ -293,6 +301,20 @@ def export_solutions(
         start=StartState.from_array(start_scene.q),
         solutions=planned,
         statistics=export_statistics(task, planning_time_s),
+    )
+
+
+def _planned(
+    solution: Solution, robot: RobotModel, start_scene: PlanningScene, task_name: str
+) -> PlannedSolution:
+    own_scene = solution_scene(solution, start_scene)
+    begin = start_scene if own_scene is None else own_scene
+    return PlannedSolution.from_segments(
+        solution_segments(solution, robot, begin, task_name),
+        cost=float(solution.cost),
+        comment=solution.comment,
+        start=solution_start(solution, start_scene),
+        scene=None if own_scene is None else scene_to_dict(own_scene),
     )
 
 

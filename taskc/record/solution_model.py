@@ -398,6 +398,12 @@ class PlannedSolution(FileModel):
         description="The state this solution starts from when it is not the file's start "
         "(a task beginning at a fixed_state or an IK generator); absent: the file's start.",
     )
+    scene: dict[str, Any] | None = Field(
+        default=None,
+        description="The scene this solution starts in when it is not the file's scene (a "
+        "task planned backward from its current state through scene changes, such as an "
+        "object added backward); absent: the file's scene.",
+    )
     segments: list[Segment] = Field(description="Trajectories and scene changes, in order.")
 
     @classmethod
@@ -407,6 +413,7 @@ class PlannedSolution(FileModel):
         cost: float | None = None,
         comment: str = "",
         start: StartState | None = None,
+        scene: dict[str, Any] | None = None,
     ) -> PlannedSolution:
         """A solution whose duration (and, by default, cost) is the sum of its segments'."""
         duration = sum(s.duration for s in segments if isinstance(s, TrajectorySegment))
@@ -416,6 +423,7 @@ class PlannedSolution(FileModel):
             duration_s=float(duration),
             comment=comment,
             start=start,
+            scene=scene,
             segments=list(segments),
         )
 

@@ -225,6 +225,24 @@ def test_objects_added_moved_and_removed_are_replayed(panda):
     assert check(data).ok
 
 
+@pytest.mark.parametrize("stages", [("edit", "edit"), ("add", "allow")])
+def test_one_stages_scene_changes_are_checked_after_the_last(panda, stages):
+    # An object added inside the hand and allowed to touch it: within one stage one edit
+    # (MoveIt applies a scene diff at once); across two stages the first scene collides.
+    data, segments = corrupted(build.simple_move(panda))
+    at_hand = {"box": [0.02, 0.02, 0.02], "pose": {"frame": "panda_hand_tcp", "xyz": [0, 0, 0]}}
+    pairs = [["box", link] for link in build.HAND_LINKS]
+    segments[:0] = [
+        {"stage": stages[0], "scene_change": {"add_object": {"box": at_hand}}},
+        {"stage": stages[1], "scene_change": {"allow_collisions": pairs}},
+    ]
+    report = check(data)
+    if stages[0] == stages[1]:
+        assert report.ok, texts(report)
+    else:
+        assert {(f.segment, f.kind) for f in report.findings} == {(0, "collision")}
+
+
 def test_a_toppra_timed_motion_passes_and_twice_as_fast_does_not(panda):
     import numpy as np
 

@@ -44,6 +44,8 @@ DEMOS: dict[str, int] = {
     "merger": 0,
     "compute_ik": 4,
     "constrained": 1,
+    "bw_add_object": 0,
+    "constrained_scene_edit": 0,
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
 
@@ -478,3 +480,61 @@ def test_constrained_demo_within_moveits_tolerances_at_every_waypoint(
     for pose in hand:
         error = _moveit_error(box, pose.rotation @ in_hand, parameterization)
         assert np.all(error <= tolerances + 1e-9), error
+
+
+# ------------------------------------------------------ scene-change regressions
+
+
+def _oracle_world_pairs(
+    robot: RobotModel, document: SolutionDocument, scene: dict, qs: np.ndarray
+) -> set[tuple[str, str]]:
+    """Robot-world contacts along ``qs`` (linearly densified), by python-fcl's own replay."""
+    from taskc.scene import Box, Sphere
+    from tests.scene.scene_oracle import Oracle
+
+    oracle = Oracle.for_robot(robot)
+    for name, entry in scene.get("objects", {}).items():
+        shape = Box(tuple(entry["box"])) if "box" in entry else Sphere(entry["sphere"]["radius"])
+        pose = pin.XYZQUATToSE3([*entry["pose"]["xyz"], *entry["pose"]["quat"]])
+        oracle.add_world(name, shape, pose.homogeneous)
+    world = set(scene.get("objects", {}))
+    dense = [qs[0]] + [a + f * (b - a) for a, b in itertools.pairwise(qs) for f in STEPS]
+    found: set[tuple[str, str]] = set()
+    for q in dense:
+        found |= {p for p in oracle.colliding(robot_q(robot, document, q)) if world & set(p)}
+    return found
+
+
+STEPS = np.linspace(0.05, 1.0, 20)
+
+
+def test_bw_add_object_starts_without_the_block(panda: RobotModel, planned: Planned) -> None:
+    """MTC's test_bw_add_object: the start scene has only "box"; the edit adds "block"."""
+    document = planned("bw_add_object")
+    (solution,) = document.solutions
+    assert set(document.scene["objects"]) == {"box", "block"}  # the current state's scene
+    assert solution.scene is not None
+    assert set(solution.scene["objects"]) == {"box"}
+    kinds = [
+        ("motion", s.stage) if isinstance(s, TrajectorySegment) else (s.scene_change.kind, s.stage)
+        for s in solution.segments
+    ]
+    assert kinds == [("motion", "move"), ("add_object", "add block")]
+    change = solution.segments[1]
+    assert isinstance(change, SceneChangeSegment)
+    assert set(change.scene_change.add_object or {}) == {"block"}
+    # An independent replay (own kinematics, python-fcl) finds no contact in the
+    # solution's start scene, and the hand's start would be inside the block.
+    (motion,) = motions(solution)
+    qs = states(document, motion, start_of(document, solution))
+    assert _oracle_world_pairs(panda, document, solution.scene, qs) == set()
+    assert ("block", "panda_hand") in _oracle_world_pairs(panda, document, document.scene, qs[:1])
+
+
+def test_one_scene_edit_with_several_changes_is_checked_once(planned: Planned) -> None:
+    """constrained.py's add + attach + allow: the fingers touch the box only within the edit."""
+    document = planned("constrained_scene_edit")
+    (solution,) = document.solutions
+    edit = [s for s in solution.segments if isinstance(s, SceneChangeSegment)]
+    assert {s.stage for s in edit} == {"modify planning scene"}
+    assert [s.scene_change.kind for s in edit] == ["add_object", "attach", "allow_collisions"]
