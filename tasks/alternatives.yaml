@@ -3,9 +3,10 @@
 # MoveIt Task Constructor's Python demo "alternatives.py" (demo/scripts) on the Panda:
 # from the current state, two alternative joint-space goals for the arm, each
 # reached by joint interpolation; both solutions are offered, ranked by path length.
-# Deviations: the current state is "ready" (the demo's robot starts there). Goal 2
-# sets panda_joint1 = -3.0, outside the Panda's limits [-2.8973, 2.8973]; here it
-# is the lower limit.
+# Goal 2 sets panda_joint1 = -3.0, outside the Panda's limits [-2.8973, 2.8973]: as in
+# MTC, `taskc validate` warns about it (`--strict` makes it an error) and the stage fails
+# when planned ("Waypoint is out of bounds"), so the task has 1 solution and 1 failure.
+# Deviations: the current state is "ready" (the demo's robot starts there).
 # Resolved interfaces: GEN FW (both children FW).
 task: alternatives
 robot: panda
@@ -34,7 +35,7 @@ stages:
         group: panda_arm
         goal:
           joints:
-            panda_joint1: -2.8973                 # the demo's -3.0, clamped to the limit
+            panda_joint1: -3.0                    # outside the limits: this goal fails
             panda_joint2: -1.0
             panda_joint3: 0.0
             panda_joint4: -2.0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -23,11 +24,15 @@ def validate(
     param: Annotated[
         list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
     ] = None,
+    strict: Annotated[
+        bool,
+        typer.Option("--strict", help="Treat warnings as errors (exit 1 on any warning), for CI."),
+    ] = False,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
     Every error of every file is reported at once; nothing is planned. Exit code 0
-    when every file is valid, 1 otherwise.
+    when every file is valid, 1 otherwise (with --strict, also on a warning).
     """
     from taskc.compiler.validation import validate_task_file
 
@@ -35,6 +40,8 @@ def validate(
     diagnostics = []
     for file in files:
         diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
+    if strict:
+        diagnostics = [replace(d, severity="error") for d in diagnostics]
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
         echo(json.dumps([d.to_dict() for d in diagnostics], indent=2))

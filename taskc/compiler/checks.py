@@ -60,6 +60,10 @@ class Checker:
         """Report an error at ``path``."""
         self.out.append(self.task.diagnostic(path, message))
 
+    def warn(self, path: Path, message: str) -> None:
+        """Report a warning at ``path``."""
+        self.out.append(self.task.diagnostic(path, message, severity="warning"))
+
     # -- single names ---------------------------------------------------------------
     def group(self, path: Path, name: str) -> bool:
         """A planning group."""
@@ -124,13 +128,23 @@ class Checker:
             return False
         return True
 
-    def joint_value(self, path: Path, name: str, value: float, group: str | None) -> None:
-        """A joint position within the joint's limits."""
+    def joint_value(
+        self, path: Path, name: str, value: float, group: str | None, goal: bool = False
+    ) -> None:
+        """A joint position within the joint's limits.
+
+        Outside them, a goal is a warning (as in MTC, the stage fails at run time
+        and other alternatives still solve); any other state is an error.
+        """
         if not self.joint(path, name, group):
             return
         low, high = self.robot.joints[name]
         if math.isfinite(low) and math.isfinite(high) and not low - 1e-9 <= value <= high + 1e-9:
-            self.err(path, f"{name} = {value:g} is outside its limits [{low:g}, {high:g}]")
+            text = f"{name} = {value:g} is outside its limits [{low:g}, {high:g}]"
+            if goal:
+                self.warn(path, f"{text}; this goal fails when planned")
+            else:
+                self.err(path, text)
 
     def named_state(self, path: Path, name: str, group: str | None) -> None:
         """A named state, of ``group`` if given."""
@@ -148,8 +162,8 @@ class Checker:
             )
 
     # -- composite values -------------------------------------------------------------
-    def state(self, path: Path, value: Any, group: str | None = None) -> None:
-        """A robot state: a named state, several, or ``{joints, named}``."""
+    def state(self, path: Path, value: Any, group: str | None = None, goal: bool = False) -> None:
+        """A robot state: a named state, several, or ``{joints, named}`` (``goal``: a goal)."""
         if isinstance(value, str):
             self.named_state(path, value, group)
         elif isinstance(value, tuple):
@@ -157,7 +171,7 @@ class Checker:
                 self.named_state((*path, i), name, None)
         elif isinstance(value, JointState):
             for name, v in value.joints.items():
-                self.joint_value((*path, "joints", name), name, v, group)
+                self.joint_value((*path, "joints", name), name, v, group, goal)
             for k, named in _items(value.named):
                 self.named_state(_at(path, "named", k), named, None)
 
@@ -260,7 +274,7 @@ class Checker:
         if isinstance(goal, Pose):
             self.pose((*path, "goal"), goal)
         elif goal is not None:
-            self.state((*path, "goal"), goal, group)
+            self.state((*path, "goal"), goal, group, goal=True)
         direction = getattr(spec, "direction", None)
         if isinstance(direction, Direction):
             self.direction((*path, "direction"), direction, group)

@@ -114,9 +114,21 @@ def group_problem(robot: RobotModel, group: str) -> str:
 
 
 def joint_values_problem(
-    robot: RobotModel, group: str, values: Mapping[str, float], *, what: str = "goal"
+    robot: RobotModel,
+    group: str,
+    values: Mapping[str, float],
+    *,
+    what: str = "goal",
+    limits: bool = True,
 ) -> str:
     """Why ``{joint: value}`` is no valid goal of ``group`` (unknown joint, other group, limits).
+
+    Args:
+        robot: The robot.
+        group: The planning group.
+        values: Joint values by name.
+        what: How the values are named in the text.
+        limits: Also check the position limits.
 
     Returns:
         The first problem, or ``""``.
@@ -132,7 +144,7 @@ def joint_values_problem(
             return f"{what} joint '{joint}' is not part of group '{group}' ({', '.join(names)})"
         i = robot.joint_index(joint)
         low, high = float(robot.lower[i]), float(robot.upper[i])
-        if not low - 1e-9 <= float(value) <= high + 1e-9:
+        if limits and not low - 1e-9 <= float(value) <= high + 1e-9:
             return (
                 f"{what} {joint} = {float(value):.4g} is outside its limits [{low:.4g}, {high:.4g}]"
             )

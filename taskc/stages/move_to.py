@@ -41,7 +41,10 @@ from taskc.stages._motion import (
 )
 from taskc.stages.frames import FramePose, IKFrame
 
-__all__ = ["JointGoal", "MoveTo", "PointGoal"]
+__all__ = ["OUT_OF_BOUNDS", "JointGoal", "MoveTo", "PointGoal"]
+
+OUT_OF_BOUNDS = "Waypoint is out of bounds"
+"""MTC's comment on a joint goal outside the position limits (the stage's failure)."""
 
 JointGoal = str | Mapping[str, float] | Sequence[str | Mapping[str, float]]
 """A named state, ``{joint: value}``, or a list of them applied in order (named first)."""
@@ -161,7 +164,9 @@ class MoveTo(PropagatingEitherWay):
             values = joint_goal_values(robot, goal)
         except TaskcError as exc:
             return [str(exc)]
-        problem = joint_values_problem(robot, group, values)
+        # A goal outside the limits is no init error: as in MTC, the stage fails
+        # when it plans, and the other alternatives still solve.
+        problem = joint_values_problem(robot, group, values, limits=False)
         return [problem] if problem else []
 
     # ----------------------------------------------------------------- compute
@@ -218,9 +223,12 @@ class MoveTo(PropagatingEitherWay):
             what = f"the pose of '{frame.link}' in '{goal.frame}'"
             return result, [frame_marker("target frame", target, ik_frame=frame.link)], what
         values = joint_goal_values(robot, goal)
-        problem = joint_values_problem(robot, group, values)
+        problem = joint_values_problem(robot, group, values, limits=False)
         if problem:
             raise TaskcError(problem)
+        problem = joint_values_problem(robot, group, values)
+        if problem:
+            raise TaskcError(f"{OUT_OF_BOUNDS}: {problem}")
         target_q = np.array(scene.q, dtype=float)
         for joint, value in values.items():
             target_q[robot.joint_index(joint)] = float(value)

@@ -44,9 +44,26 @@ def test_goal_in_limits_is_valid(tmp_path: Path) -> None:
     assert _messages(tmp_path, _task("{joints: {panda_finger_joint1: 0.02}}")) == []
 
 
-def test_goal_outside_limits(tmp_path: Path) -> None:
-    [message] = _messages(tmp_path, _task("{joints: {panda_finger_joint1: 0.5}}"))
-    assert message == "panda_finger_joint1 = 0.5 is outside its limits [0, 0.04]"
+def test_goal_outside_limits_is_a_warning(tmp_path: Path) -> None:
+    # As in MTC: the stage fails when planned; the rest of the task still plans.
+    path = tmp_path / "task.yaml"
+    path.write_text(_task("{joints: {panda_finger_joint1: 0.5}}"), encoding="utf-8")
+    [diagnostic] = validate_task_file(path)
+    assert diagnostic.severity == "warning"
+    assert diagnostic.message == (
+        "panda_finger_joint1 = 0.5 is outside its limits [0, 0.04]; this goal fails when planned"
+    )
+
+
+def test_start_outside_limits_is_an_error(tmp_path: Path) -> None:
+    path = tmp_path / "task.yaml"
+    text = _task("open").replace(
+        "planners:", "start: {joints: {panda_finger_joint1: 0.5}}\nplanners:"
+    )
+    path.write_text(text, encoding="utf-8")
+    assert [(d.severity, d.message) for d in validate_task_file(path)] == [
+        ("error", "panda_finger_joint1 = 0.5 is outside its limits [0, 0.04]")
+    ]
 
 
 def test_named_state_of_another_group(tmp_path: Path) -> None:

@@ -242,7 +242,7 @@ def test_unknown_named_state_is_a_clear_failure() -> None:
 def test_goal_outside_joint_limits_is_a_clear_failure() -> None:
     stage = MoveTo("move", planner=joint_planner(), group=GROUP, goal={"panda_joint4": 0.5})
     assert failure_comments(stage, extended()) == [
-        "goal panda_joint4 = 0.5 is outside its limits [-3.072, -0.0698]"
+        "Waypoint is out of bounds: goal panda_joint4 = 0.5 is outside its limits [-3.072, -0.0698]"
     ]
 
 

@@ -163,7 +163,11 @@ def test_every_demo_is_in_tasks() -> None:
     assert {p.stem for p in TASKS.glob("*.yaml")} >= set(DEMOS)
 
 
-@pytest.mark.parametrize("name", sorted(DEMOS))
+WARNED = {"alternatives"}
+"""Demos with an intended warning (a goal outside the joint limits, as upstream)."""
+
+
+@pytest.mark.parametrize("name", sorted(set(DEMOS) - WARNED))
 def test_demo_validates_without_warnings(name: str) -> None:
     """No property of a port goes unread."""
     result = CliRunner().invoke(app, ["validate", str(TASKS / f"{name}.yaml")])
@@ -355,20 +359,36 @@ def term_value(
     return sum(float(np.linalg.norm(b.translation - a.translation)) for a, b in poses)
 
 
-def test_alternatives_offers_both_goals(panda: RobotModel, planned: Planned) -> None:
-    """Both joint goals are solutions, ranked by path length."""
+def test_alternatives_goal_outside_the_limits_fails_and_the_other_solves(
+    planned: Planned,
+) -> None:
+    """Goal 2's panda_joint1 = -3.0: 1 solution (goal 1) and 1 failure, as upstream."""
     document = planned("alternatives")
-    stages = sorted(motions(s)[0].stage for s in document.solutions)
-    assert stages == ["Alternatives/move to goal 1", "Alternatives/move to goal 2"]
+    (solution,) = document.solutions
+    assert [m.stage for m in motions(solution)] == ["Alternatives/move to goal 1"]
     names = document.joint_names
-    goals = {
-        "Alternatives/move to goal 1": [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0],
-        "Alternatives/move to goal 2": [-2.8973, -1.0, 0.0, -2.0, 1.0, 2.0, 0.5],
-    }
     arm = [names.index(f"panda_joint{i}") for i in range(1, 8)]
-    for solution in document.solutions:
-        stage = motions(solution)[0].stage
-        assert end_of(document, solution)[arm] == pytest.approx(goals[stage], abs=1e-6)
+    goal = [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0]
+    assert end_of(document, solution)[arm] == pytest.approx(goal, abs=1e-6)
+    stats = {s.path: s for s in document.statistics.stages} if document.statistics else {}
+    second = stats["Alternatives/move to goal 2"]
+    assert (second.solutions, second.failures) == (0, 1)
+
+
+def test_alternatives_warns_about_the_goal_outside_the_limits() -> None:
+    """``validate`` warns (joint, value, limits) and passes; ``--strict`` fails on it."""
+    path = TASKS / "alternatives.yaml"
+    line = next(i for i, t in enumerate(path.read_text().splitlines(), 1) if "-3.0  " in t)
+    result = CliRunner().invoke(app, ["validate", str(path)])
+    assert result.exit_code == 0, result.output
+    expected = (
+        f"{path}:{line}:27: warning: stages[1].stages[1].goal.joints.panda_joint1: "
+        "panda_joint1 = -3 is outside its limits [-2.8973, 2.8973]; this goal fails when planned"
+    )
+    assert result.stdout.splitlines() == [expected]
+    strict = CliRunner().invoke(app, ["validate", "--strict", str(path)])
+    assert strict.exit_code == 1
+    assert strict.stdout.splitlines() == [expected.replace(": warning: ", ": error: ")]
 
 
 def test_fallbacks_uses_the_first_child_that_succeeds(panda: RobotModel, planned: Planned) -> None:
