@@ -13,8 +13,8 @@
 #                                                      both, RRTConnect goes around it.
 # A Cartesian path to a joint goal moves the hand to the goal's hand pose (as MTC's
 # CartesianPath does), so its final joint values may differ from the goal's.
-# Deviations: taskc has no Pilz planner; "PTP path" uses joint interpolation, which is
-# the same straight line in joint space. The demo sets panda_joint4 = 0 for the second
+# "PTP path" is taskc's Pilz-style ptp planner (a synchronized trapezoidal profile).
+# Deviations: the demo sets panda_joint4 = 0 for the second
 # state, above the Panda's joint limit (-0.0698); here it is that limit.
 # Resolved interfaces: GEN FW (every initial state GEN, every fallback FW).
 task: fallback strategies in MoveTo
@@ -24,7 +24,7 @@ properties:
   group: panda_arm
 planners:
   cartesian: {cartesian: {}}                # CartesianPath
-  ptp: {joint_interpolation: {}}            # PipelinePlanner("pilz_industrial_motion_planner", "PTP")
+  ptp: {ptp: {}}                            # PipelinePlanner("pilz_industrial_motion_planner", "PTP")
   rrtconnect: {ompl: RRTConnect}            # PipelinePlanner("ompl", "RRTConnect")
 x-target: &target_state                     # "ready" with panda_joint1 = +tau/8
   joints:

@@ -22,8 +22,10 @@ from taskc.errors import ConfigError, unknown_name
 from taskc.solvers.base import PlannerSettings, Solver
 from taskc.solvers.cartesian import CartesianSettings, CartesianSolver
 from taskc.solvers.joint_interpolation import JointInterpolationSettings, JointInterpolationSolver
+from taskc.solvers.lin import LinSettings, LinSolver
 from taskc.solvers.multi import MultiSolver
 from taskc.solvers.ompl_planners import PlannerConfigError
+from taskc.solvers.ptp import PtpSettings, PtpSolver
 from taskc.solvers.sampling import OmplSettings, OmplSolver
 from taskc.spec.diagnostics import from_validation_error
 from taskc.spec.planners import (
@@ -31,16 +33,25 @@ from taskc.spec.planners import (
     PLANNER_KINDS,
     CartesianPlanner,
     JointInterpolationPlanner,
+    LinPlanner,
     MultiPlanner,
     OmplPlanner,
     PlannerCommon,
+    PtpPlanner,
 )
 from taskc.spec.source import SourceMap
 
 SOLVER_KINDS = tuple(PLANNER_KINDS)
 """The solver kinds, by the YAML key that introduces them."""
 
-PlannerModel = OmplPlanner | CartesianPlanner | JointInterpolationPlanner | MultiPlanner
+PlannerModel = (
+    OmplPlanner
+    | CartesianPlanner
+    | JointInterpolationPlanner
+    | PtpPlanner
+    | LinPlanner
+    | MultiPlanner
+)
 """A validated planner definition (one of :data:`taskc.spec.planners.PLANNER_KINDS`)."""
 
 
@@ -101,6 +112,22 @@ def solver_from_spec(spec: PlannerModel, named: Mapping[str, Solver] | None = No
                     **_common("joint_interpolation", params_ji),
                 )
             )
+        if isinstance(spec, PtpPlanner):
+            return PtpSolver(
+                PtpSettings(sample_time=spec.ptp.sample_time, **_common("ptp", spec.ptp))
+            )
+        if isinstance(spec, LinPlanner):
+            lin = spec.lin
+            return LinSolver(
+                LinSettings(
+                    max_trans_vel=lin.max_trans_vel,
+                    max_trans_acc=lin.max_trans_acc,
+                    max_rot_vel=lin.max_rot_vel,
+                    max_rot_acc=lin.max_rot_acc,
+                    sample_time=lin.sample_time,
+                    **_common("lin", lin),
+                )
+            )
         return _multi(spec, named or {})
     except PlannerConfigError as exc:
         raise ConfigError(str(exc)) from None
@@ -121,7 +148,7 @@ def make_solver(
     """A solver of ``kind`` configured by YAML-style ``settings`` (validated like a task file).
 
     Args:
-        kind: ``ompl``, ``cartesian``, ``joint_interpolation`` or ``multi``.
+        kind: ``ompl``, ``cartesian``, ``joint_interpolation``, ``ptp``, ``lin`` or ``multi``.
         settings: The planner's YAML keys (``{kind: {...}}`` is unwrapped).
         named: Solvers already built, by name, for ``multi: [a, b]``.
 

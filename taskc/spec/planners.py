@@ -139,6 +139,48 @@ class JointInterpolationPlanner(SpecModel):
         return {} if value is None else value
 
 
+class PtpParams(PlannerCommon):
+    """Parameters of the point-to-point planner (Pilz ``PTP``)."""
+
+    sample_time: Positive = Field(default=0.01, description="Time between waypoints in s.")
+
+
+class PtpPlanner(SpecModel):
+    """Synchronized joint-space motion, trapezoidal profile: ``{ptp: {}}`` (Pilz ``PTP``)."""
+
+    ptp: PtpParams = Field(default_factory=PtpParams, description="The planner's parameters.")
+
+    @field_validator("ptp", mode="before", json_schema_input_type=PtpParams | None)
+    @classmethod
+    def _empty(cls, value: Any) -> Any:
+        return {} if value is None else value
+
+
+class LinParams(PlannerCommon):
+    """Parameters of the straight-line planner (Pilz ``LIN``; its Cartesian limit defaults)."""
+
+    max_trans_vel: Positive = Field(default=1.0, description="Largest speed of the frame, m/s.")
+    max_trans_acc: Positive = Field(
+        default=2.25, description="Largest acceleration of the frame, m/s²."
+    )
+    max_rot_vel: Positive = Field(default=1.57, description="Largest rotational speed, rad/s.")
+    max_rot_acc: Positive = Field(
+        default=3.5325, description="Largest rotational acceleration, rad/s²."
+    )
+    sample_time: Positive = Field(default=0.01, description="Time between waypoints in s.")
+
+
+class LinPlanner(SpecModel):
+    """A straight Cartesian line, trapezoidal profile: ``{lin: {}}`` (Pilz ``LIN``)."""
+
+    lin: LinParams = Field(default_factory=LinParams, description="The planner's parameters.")
+
+    @field_validator("lin", mode="before", json_schema_input_type=LinParams | None)
+    @classmethod
+    def _empty(cls, value: Any) -> Any:
+        return {} if value is None else value
+
+
 class MultiPlanner(SpecModel):
     """Try several planners in order per request; the first success wins (MTC ``MultiPlanner``)."""
 
@@ -151,6 +193,8 @@ PLANNER_KINDS: dict[str, type[SpecModel]] = {
     "ompl": OmplPlanner,
     "cartesian": CartesianPlanner,
     "joint_interpolation": JointInterpolationPlanner,
+    "ptp": PtpPlanner,
+    "lin": LinPlanner,
     "multi": MultiPlanner,
 }
 """Every planner kind, by the key that introduces it."""
@@ -165,6 +209,8 @@ PlannerSpec = Annotated[
     Annotated[OmplPlanner, tag("ompl")]
     | Annotated[CartesianPlanner, tag("cartesian")]
     | Annotated[JointInterpolationPlanner, tag("joint_interpolation")]
+    | Annotated[PtpPlanner, tag("ptp")]
+    | Annotated[LinPlanner, tag("lin")]
     | Annotated[MultiPlanner, tag("multi")],
     discriminator(_planner_kind, "planner_kind", "a planner definition"),
 ]

@@ -24,6 +24,8 @@ _FRIENDLY = {
     "OmplPlanner": "{ompl: PLANNER, ...}",
     "CartesianPlanner": "{cartesian: {...}}",
     "JointInterpolationPlanner": "{joint_interpolation: {...}}",
+    "PtpPlanner": "{ptp: {...}}",
+    "LinPlanner": "{lin: {...}}",
     "MultiPlanner": "{multi: [PLANNER, ...]}",
     "PathLength": "{path_length: {...}}",
     "TrajectoryDuration": "{trajectory_duration: null}",

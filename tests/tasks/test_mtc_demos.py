@@ -45,6 +45,7 @@ DEMOS: dict[str, int] = {
     "compute_ik": 4,
     "constrained": 1,
     "bw_add_object": 0,
+    "multi_planner": 0,
     "constrained_scene_edit": 0,
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
@@ -163,7 +164,7 @@ def test_every_demo_is_in_tasks() -> None:
     assert {p.stem for p in TASKS.glob("*.yaml")} >= set(DEMOS)
 
 
-WARNED = {"alternatives"}
+WARNED = {"alternatives", "multi_planner"}
 """Demos with an intended warning (a goal outside the joint limits, as upstream)."""
 
 
@@ -264,10 +265,9 @@ def test_fallbacks_move_to_falls_through_to_the_first_planner_that_succeeds(
     used: dict[str, str] = {}
     for solution in document.solutions:
         q = start_of(document, solution)
-        boxed = any(
-            isinstance(s, SceneChangeSegment) and s.scene_change.add_object is not None
-            for s in solution.segments
-        )
+        # The fixed state's own scene is the solution's start scene (MTC's start_scene).
+        boxed = solution.scene is not None and "box" in solution.scene.get("objects", {})
+        assert not any(isinstance(s, SceneChangeSegment) for s in solution.segments)
         if boxed:
             initial = "collision avoidance"
         elif q[j4] == pytest.approx(-0.0698):
@@ -373,6 +373,31 @@ def test_alternatives_goal_outside_the_limits_fails_and_the_other_solves(
     stats = {s.path: s for s in document.statistics.stages} if document.statistics else {}
     second = stats["Alternatives/move to goal 2"]
     assert (second.solutions, second.failures) == (0, 1)
+
+
+def test_multi_planner_reaches_goal_1_by_ptp_and_goal_2_fails(
+    panda: RobotModel, planned: Planned
+) -> None:
+    """PTP (tried first) reaches goal 1 on one synchronized profile; goal 2 is out of bounds."""
+    document = planned("multi_planner")
+    (solution,) = document.solutions
+    (motion,) = motions(solution)
+    assert motion.stage == "Alternatives/move to goal 1"
+    positions = motion.positions()
+    moving = np.abs(positions[-1] - positions[0]) > 1e-9  # panda_joint3 stays at 0
+    progress = (positions[:, moving] - positions[0, moving]) / (
+        positions[-1, moving] - positions[0, moving]
+    )
+    assert np.allclose(progress, progress[:, :1], atol=1e-6)  # all joints on one profile
+    names = document.joint_names
+    arm = [names.index(f"panda_joint{i}") for i in range(1, 8)]
+    goal = [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0]
+    assert end_of(document, solution)[arm] == pytest.approx(goal, abs=1e-9)
+    stats = {s.path: s for s in document.statistics.stages} if document.statistics else {}
+    assert (
+        stats["Alternatives/move to goal 2"].solutions,
+        stats["Alternatives/move to goal 2"].failures,
+    ) == (0, 1)
 
 
 def test_alternatives_warns_about_the_goal_outside_the_limits() -> None:
