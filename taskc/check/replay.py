@@ -34,6 +34,7 @@ from taskc.robot.loader import bundled_robots, load_robot
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.scene.serialize import scene_from_dict
+from taskc.timing.cartesian_speed import link_speeds
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -285,7 +286,29 @@ class _Replay:
             dense_t, dense_q = densify(np.arange(len(times), dtype=float), states, self.max_steps)
             dense_t = np.interp(dense_t, np.arange(len(times), dtype=float), times)
         issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
+        if segment.cartesian_speed_limit is not None and timed:
+            issues += self._speed(segment, states, times)
         return issues, states[-1].copy(), end_velocity
+
+    def _speed(
+        self, segment: TrajectorySegment, states: FloatArray, times: FloatArray
+    ) -> list[Issue]:
+        """The stated link speed limit, against the link's speed between waypoints (FK)."""
+        limit = segment.cartesian_speed_limit
+        assert limit is not None
+        if limit.link not in self.robot.frames:
+            return [(0.0, "cartesian_speed", f"cartesian_speed_limit: unknown link '{limit.link}'")]
+        every = np.arange(states.shape[1])
+        speeds = link_speeds(self.robot, states[0], every, states, times, limit.link)
+        k = int(np.argmax(speeds))
+        allowed = limit.max_speed * (1.0 + self.options.limit_margin)
+        if speeds[k] <= allowed:
+            return []
+        message = (
+            f"{limit.link} moves at {speeds[k]:.4g} m/s between waypoints {k} and {k + 1}, "
+            f"over its limit {limit.max_speed:g} m/s (+{self.options.limit_margin:.0%})"
+        )
+        return [(float(times[k]), "cartesian_speed", message)]
 
 
 def _same_edit_continues(segments: Sequence[object], j: int) -> bool:

@@ -11,6 +11,7 @@ FindingKind = Literal[
     "position_limit",
     "velocity_limit",
     "acceleration_limit",
+    "cartesian_speed",
     "collision",
     "scene_change",
     "attached_object",

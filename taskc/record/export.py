@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
@@ -88,13 +89,7 @@ def _timed(trajectory: JointTrajectory, robot: RobotModel, stage: str) -> JointT
         times = np.asarray(trajectory.times, dtype=float)
         if len(times) and times[0] != 0.0:
             times = times - times[0]
-        return JointTrajectory(
-            trajectory.joint_names,
-            trajectory.positions,
-            times,
-            trajectory.velocities,
-            trajectory.accelerations,
-        )
+        return replace(trajectory, times=times)
     if trajectory.num_points == 1:
         return JointTrajectory(trajectory.joint_names, trajectory.positions, np.zeros(1))
     from taskc.timing import time_parameterize
@@ -152,6 +147,7 @@ def _columns(trajectory: JointTrajectory, keep: Sequence[int]) -> JointTrajector
         trajectory.times,
         pick(trajectory.velocities),
         pick(trajectory.accelerations),
+        trajectory.speed_limit,
     )
 
 

@@ -30,6 +30,7 @@ FloatArray = NDArray[np.float64]
 
 Number = Annotated[float, Strict(), AllowInfNan(False)]
 NonNegative = Annotated[Number, Field(ge=0.0)]
+Positive = Annotated[Number, Field(gt=0.0)]
 Count = Annotated[int, Strict(), Field(ge=0)]
 Name = Annotated[str, Strict(), StringConstraints(min_length=1)]
 Text = Annotated[str, Strict()]
@@ -103,6 +104,13 @@ class TrajectoryPoint(FileModel):
     )
 
 
+class SpeedLimit(FileModel):
+    """A link's Cartesian speed limit that a motion keeps (MoveIt's ``max_cartesian_speed``)."""
+
+    link: Name = Field(description="The robot link whose origin's speed is limited.")
+    max_speed: Positive = Field(description="The limit, m/s.")
+
+
 class TrajectorySegment(FileModel):
     """A motion of some joints: the sub-trajectory of one stage."""
 
@@ -111,6 +119,10 @@ class TrajectorySegment(FileModel):
     comment: Text = Field(default="", description="The stage's comment.")
     joint_names: list[Name] = Field(min_length=1, description="The joints moved, column order.")
     points: list[TrajectoryPoint] = Field(min_length=1, description="Waypoints, in time order.")
+    cartesian_speed_limit: SpeedLimit | None = Field(
+        default=None,
+        description="The link speed limit the motion was timed to keep; the check verifies it.",
+    )
 
     @model_validator(mode="after")
     def _sizes(self) -> Self:
@@ -138,6 +150,7 @@ class TrajectorySegment(FileModel):
         *,
         cost: float = 0.0,
         comment: str = "",
+        speed_limit: SpeedLimit | None = None,
     ) -> TrajectorySegment:
         """From arrays: ``times`` ``(N,)``, the others ``(N, len(joint_names))``."""
         t = np.asarray(times, dtype=float).reshape(-1)
@@ -160,6 +173,7 @@ class TrajectorySegment(FileModel):
             comment=comment,
             joint_names=list(joint_names),
             points=points,
+            cartesian_speed_limit=speed_limit,
         )
 
     @classmethod
@@ -182,6 +196,13 @@ class TrajectorySegment(FileModel):
             trajectory.accelerations,
             cost=cost,
             comment=comment,
+            speed_limit=(
+                None
+                if trajectory.speed_limit is None
+                else SpeedLimit(
+                    link=trajectory.speed_limit.link, max_speed=trajectory.speed_limit.max_speed
+                )
+            ),
         )
 
     @property

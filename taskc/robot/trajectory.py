@@ -11,6 +11,14 @@ FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
+class CartesianSpeedLimit:
+    """The speed limit (m/s) of one link that a trajectory was timed to keep."""
+
+    link: str
+    max_speed: float
+
+
+@dataclass(frozen=True)
 class JointTrajectory:
     """A path through joint space for the named joints, optionally timed.
 
@@ -21,6 +29,8 @@ class JointTrajectory:
             while the path is not yet time-parameterized.
         velocities: rad/s (m/s), shape ``(N, dof)``, or None.
         accelerations: rad/s² (m/s²), shape ``(N, dof)``, or None.
+        speed_limit: The link speed limit the timing keeps (MoveIt's
+            ``max_cartesian_speed``), or None.
     """
 
     joint_names: tuple[str, ...]
@@ -28,6 +38,7 @@ class JointTrajectory:
     times: FloatArray | None = None
     velocities: FloatArray | None = None
     accelerations: FloatArray | None = None
+    speed_limit: CartesianSpeedLimit | None = None
 
     def __post_init__(self) -> None:
         positions = np.atleast_2d(np.asarray(self.positions, dtype=float))
@@ -71,7 +82,9 @@ class JointTrajectory:
         times = None if self.times is None else self.times[-1] - self.times[::-1]
         vel = None if self.velocities is None else -self.velocities[::-1]
         acc = None if self.accelerations is None else self.accelerations[::-1].copy()
-        return JointTrajectory(self.joint_names, self.positions[::-1].copy(), times, vel, acc)
+        return JointTrajectory(
+            self.joint_names, self.positions[::-1].copy(), times, vel, acc, self.speed_limit
+        )
 
     def path_length(self, weights: FloatArray | None = None) -> float:
         """Sum of (optionally weighted) joint-space distances between waypoints."""

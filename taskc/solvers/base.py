@@ -141,6 +141,9 @@ class PlannerSettings:
         max_acceleration_scaling_factor: Factor in (0, 1] on the acceleration limits.
         max_link_step: Largest distance (m) any robot point moves between two
             states of the dense re-check.
+        max_cartesian_speed: Largest speed (m/s) of ``cartesian_speed_limited_link``
+            (MoveIt's ``limitMaxCartesianLinkSpeed``); 0: no limit.
+        cartesian_speed_limited_link: The link it limits (default: the group's tip link).
     """
 
     timeout_s: float | None = None
@@ -149,6 +152,8 @@ class PlannerSettings:
         "max_acceleration_scaling_factor"
     )
     max_link_step: float = 0.01
+    max_cartesian_speed: float = 0.0
+    cartesian_speed_limited_link: str | None = None
 
     def __post_init__(self) -> None:
         for name in ("max_velocity_scaling_factor", "max_acceleration_scaling_factor"):
@@ -159,6 +164,10 @@ class PlannerSettings:
             raise ValueError(f"timeout must be positive, got {self.timeout_s}")
         if not self.max_link_step > 0:
             raise ValueError(f"max_link_step must be positive, got {self.max_link_step}")
+        if not self.max_cartesian_speed >= 0:
+            raise ValueError(
+                f"max_cartesian_speed must not be negative, got {self.max_cartesian_speed}"
+            )
 
     def effective_timeout(self, stage_timeout_s: float | None) -> float:
         """The time limit of one planning request: the smaller of the stage's and the planner's.

@@ -57,15 +57,13 @@ PlannerModel = (
 
 def _common(kind: str, spec: PlannerCommon) -> dict[str, Any]:
     """The settings every solver has, from the keys every planner takes."""
-    if spec.max_cartesian_speed:
-        raise ConfigError(
-            f"{kind} planner: 'max_cartesian_speed' is not supported yet (leave it unset)"
-        )
     # goal_*_tolerance are accepted and ignored: taskc's goals are exact states.
     return {
         "timeout_s": spec.timeout,
         "max_velocity_scaling_factor": spec.max_velocity_scaling_factor,
         "max_acceleration_scaling_factor": spec.max_acceleration_scaling_factor,
+        "max_cartesian_speed": spec.max_cartesian_speed,
+        "cartesian_speed_limited_link": spec.cartesian_speed_limited_link,
     }
 
 

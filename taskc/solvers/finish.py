@@ -29,6 +29,7 @@ from taskc.solvers.base import (
 )
 from taskc.solvers.dense_check import DenseCheck, StateProblem, check_states, check_trajectory
 from taskc.timing import TimingResult, time_parameterize
+from taskc.timing.cartesian_speed import limit_cartesian_speed
 
 #: Default largest deviation (rad or m, any joint) of the timed spline from the path.
 PATH_TOLERANCE = 0.01
@@ -113,7 +114,9 @@ def finish_path(
             return result(
                 False, None, f"time parameterization failed: {timing.comment}", 0.0, markers
             )
-        timed = resample(timing, max_waypoint_step)
+        timed = speed_limited(
+            robot, start_state, group, resample(timing, max_waypoint_step), settings
+        )
         check = check_trajectory(
             scene,
             timed.positions,
@@ -138,6 +141,26 @@ def finish_path(
     what = "path" if check is polyline else "time-parameterized trajectory"
     comment = f"dense re-check of the {what} failed: {check.comment}"
     return result(False, None, comment, 0.0, (*markers, *contact_markers(check)))
+
+
+def speed_limited(
+    robot: RobotModel,
+    base: FloatArray,
+    group: str,
+    trajectory: JointTrajectory,
+    settings: PlannerSettings,
+) -> JointTrajectory:
+    """``trajectory`` slowed to the settings' ``max_cartesian_speed`` (if set) of its link.
+
+    The link is ``cartesian_speed_limited_link``, else the group's tip link (MoveIt's
+    default: the group's last link).
+    """
+    if settings.max_cartesian_speed <= 0:
+        return trajectory
+    spec = robot.group(group)
+    link = settings.cartesian_speed_limited_link or spec.tip_link or spec.links[-1]
+    idx = np.asarray(spec.joint_indices)
+    return limit_cartesian_speed(robot, base, idx, trajectory, link, settings.max_cartesian_speed)
 
 
 def resample(timing: TimingResult, max_step: float) -> JointTrajectory:

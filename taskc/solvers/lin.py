@@ -43,7 +43,7 @@ from taskc.solvers.constraints import (
     full_state_problem,
 )
 from taskc.solvers.dense_check import check_trajectory
-from taskc.solvers.finish import contact_markers, failure, pair_markers
+from taskc.solvers.finish import contact_markers, failure, pair_markers, speed_limited
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
 from taskc.solvers.trapezoid import Trapezoid
@@ -235,9 +235,16 @@ class LinSolver(Solver):
             times = times * slowdown
             velocities = velocities / slowdown
             accelerations = accelerations / slowdown**2
-        trajectory = JointTrajectory(
-            robot.group(group).joint_names, positions, times, velocities, accelerations
+        trajectory = speed_limited(
+            robot,
+            np.array(scene.q, dtype=float),
+            group,
+            JointTrajectory(
+                robot.group(group).joint_names, positions, times, velocities, accelerations
+            ),
+            s,
         )
+        times = np.asarray(trajectory.times)
         check = check_trajectory(
             scene,
             positions,

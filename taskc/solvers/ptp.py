@@ -33,7 +33,7 @@ from taskc.solvers.base import (
 )
 from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
 from taskc.solvers.dense_check import check_trajectory
-from taskc.solvers.finish import contact_markers, failure, pair_markers
+from taskc.solvers.finish import contact_markers, failure, pair_markers, speed_limited
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
 from taskc.solvers.trapezoid import Trapezoid, synchronized
@@ -121,7 +121,13 @@ class PtpSolver(Solver):
             positions[-1] = goal[idx]
             velocities = sd[:, None] * delta
             accelerations = sdd[:, None] * delta
-        trajectory = JointTrajectory(spec.joint_names, positions, times, velocities, accelerations)
+        trajectory = speed_limited(
+            robot,
+            start,
+            group,
+            JointTrajectory(spec.joint_names, positions, times, velocities, accelerations),
+            self.settings,
+        )
         check = check_trajectory(
             from_scene,
             positions,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -224,9 +225,7 @@ def timed_trajectory(
     for row, q in ((0, start_q), (-1, reached)):
         if np.abs(positions[row] - q[idx]).max() <= JOIN_TOLERANCE:
             positions[row] = q[idx]
-    traj = JointTrajectory(
-        traj.joint_names, positions, traj.times, traj.velocities, traj.accelerations
-    )
+    traj = replace(traj, positions=positions)
     return (traj.reversed() if backward else traj), reached
 
 

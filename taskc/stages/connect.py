@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 from typing import Literal
 
 import numpy as np
@@ -254,9 +255,7 @@ class Connect(Connecting):
                 positions = np.array(traj.positions)
                 positions[-1] = goal[idx]
                 reached = goal
-                traj = JointTrajectory(
-                    traj.joint_names, positions, traj.times, traj.velocities, traj.accelerations
-                )
+                traj = replace(traj, positions=positions)
             after = current.with_state(reached)
             parts.append((group, solver, traj, current, after))
             current = after

@@ -243,6 +243,28 @@ def test_one_stages_scene_changes_are_checked_after_the_last(panda, stages):
         assert {(f.segment, f.kind) for f in report.findings} == {(0, "collision")}
 
 
+def test_a_stated_cartesian_speed_limit_is_verified(panda):
+    import numpy as np
+
+    data, segments = corrupted(build.simple_move(panda))
+    # the hand's peak speed between waypoints, by FK, independently of the check
+    robot_q = panda.state("ready")
+    idx = [panda.joint_index(n) for n in segments[0]["joint_names"]]
+    xyz, times = [], []
+    for point in segments[0]["points"]:
+        robot_q[idx] = point["positions"]
+        xyz.append(panda.fk(robot_q, "panda_hand").translation)
+        times.append(point["t"])
+    peak = float((np.linalg.norm(np.diff(xyz, axis=0), axis=1) / np.diff(times)).max())
+    segments[0]["cartesian_speed_limit"] = {"link": "panda_hand", "max_speed": peak * 1.005}
+    assert check(data).ok
+    segments[0]["cartesian_speed_limit"] = {"link": "panda_hand", "max_speed": peak / 1.02}
+    [finding] = check(data).findings
+    assert finding.kind == "cartesian_speed"
+    assert finding.message.startswith("panda_hand moves at ")
+    assert f"over its limit {peak / 1.02:g} m/s (+1%)" in finding.message
+
+
 def test_a_toppra_timed_motion_passes_and_twice_as_fast_does_not(panda):
     import numpy as np
 

@@ -46,6 +46,7 @@ DEMOS: dict[str, int] = {
     "constrained": 1,
     "bw_add_object": 0,
     "multi_planner": 0,
+    "cartesian_speed": 1,
     "constrained_scene_edit": 0,
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
@@ -236,6 +237,28 @@ def test_cartesian_moves_the_hand_as_stated(panda: RobotModel, planned: Planned)
     goal[names.index("panda_joint3")] -= np.pi / 6
     assert_same_pose(panda, document, offset[-1], goal, "panda_link8")
     assert end_of(document, solution) == pytest.approx(start_of(document, solution), abs=1e-2)
+
+
+def test_cartesian_speed_keeps_the_hand_below_its_limit(
+    panda: RobotModel, planned: Planned
+) -> None:
+    """cartesian.py: every Cartesian motion records 0.1 m/s for panda_hand and keeps it."""
+    document = planned("cartesian_speed")
+    (solution,) = document.solutions
+    q = start_of(document, solution)
+    for segment in motions(solution):
+        path = states(document, segment, q)
+        q = path[-1]
+        if segment.stage == "moveTo ready":
+            assert segment.cartesian_speed_limit is None
+            continue
+        limit = segment.cartesian_speed_limit
+        assert limit is not None and (limit.link, limit.max_speed) == ("panda_hand", 0.1)
+        xyz = np.array([p.translation for p in link_path(panda, document, path, "panda_hand")])
+        speed = np.linalg.norm(np.diff(xyz, axis=0), axis=1) / np.diff(segment.times())
+        assert speed.max() <= 0.1 * 1.01
+        if segment.stage in ("x +0.2", "y -0.3"):  # long enough to be limited by it
+            assert speed.max() >= 0.1 * 0.99
 
 
 @pytest.mark.slow
