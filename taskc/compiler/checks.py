@@ -306,6 +306,18 @@ class Checker:
                 self.err((*path, "objects", name, "pose", "frame"), problems[name])
             else:
                 self.pose((*path, "objects", name, "pose"), obj.pose)
+        for name, held in scene.attached.items():
+            where = (*path, "attached", name)
+            if isinstance(held, str):
+                self.link(where, held, objects=False)
+                continue
+            self.link((*where, "link"), held.link, objects=False)
+            for i, link in enumerate(held.touch_links):
+                self.link((*where, "touch_links", i), link, objects=False)
+        for i, pair in enumerate(scene.allowed_collisions):
+            for j, name in enumerate(pair):
+                if name != "*":
+                    self.collision_name((*path, "allowed_collisions", i, j), name)
 
     def modify_scene(self, path: Path, spec: ModifySceneSpec) -> None:
         """Objects, links and groups a modify_scene stage names."""

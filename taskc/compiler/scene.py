@@ -20,6 +20,7 @@ from taskc.compiler import convert
 from taskc.errors import ConfigError, Diagnostic
 from taskc.scene import PlanningScene, SceneError
 from taskc.scene.objects import CollisionObject
+from taskc.scene.serialize import ANY, apply_collision_pairs
 from taskc.scene.shapes import Box, Cylinder, Mesh, Shape, Sphere
 from taskc.spec.scene import SceneObject, SceneSpec
 from taskc.spec.source import YamlPath
@@ -135,8 +136,46 @@ def build_scene(
         raise ConfigError([locate(path, str(exc))]) from None
     if spec is not None:
         scene = _place(scene, spec, (*path, "objects"), Path(base_dir), errors)
+        scene = _hold(scene, spec, path, errors)
     errors.raise_if_any()
     return scene
+
+
+def _hold(scene: PlanningScene, spec: SceneSpec, path: YamlPath, errors: _Errors) -> PlanningScene:
+    """Attach the objects held at the start (where they are), then allow the listed contacts.
+
+    Wildcard pairs are applied first, as ``allow_all`` drops explicit entries.
+    """
+    for name, held in spec.attached.items():
+        link, touch = (held, ()) if isinstance(held, str) else (held.link, held.touch_links)
+        if name not in scene.objects:
+            continue  # it could not be placed: reported there
+        try:
+            scene = scene.attach(name, link, touch)
+        except SceneError as exc:
+            errors.add((*path, "attached", name), str(exc))
+    pairs = sorted(enumerate(spec.allowed_collisions), key=lambda item: ANY not in item[1])
+    for i, (first, second) in pairs:
+        expanded = [
+            (a, b) for a in _collision_links(scene, first) for b in _collision_links(scene, second)
+        ]
+        try:
+            scene = apply_collision_pairs(scene, expanded, True)
+        except SceneError as exc:
+            errors.add((*path, "allowed_collisions", i), str(exc))
+    return scene
+
+
+def _collision_links(scene: PlanningScene, name: str) -> list[str]:
+    """A link, object or ``*`` as itself; a group or end effector as its links."""
+    robot: Any = scene.robot
+    if name in scene.links or name in scene.objects or name in scene.attached or name == ANY:
+        return [name]
+    if name in robot.end_effectors:
+        return list(robot.end_effectors[name].links)
+    if name in robot.groups:
+        return list(robot.groups[name].links)
+    return [name]
 
 
 def placed_object(

@@ -72,12 +72,42 @@ class SceneObject(SpecModel):
         return next(s for s in SHAPES if getattr(self, s) is not None)
 
 
+class AttachedSpec(SpecModel):
+    """Where a start-scene object is held: ``{link, touch_links}``."""
+
+    link: Name = Field(description="The robot link that holds the object.")
+    touch_links: tuple[Name, ...] = Field(
+        default=(), description="Links that may touch the object besides 'link' (fingers)."
+    )
+
+
 class SceneSpec(SpecModel):
-    """The world: collision objects by name."""
+    """The start scene: collision objects by name, the ones held, allowed contacts."""
 
     objects: dict[Name, SceneObject] = Field(
         default_factory=dict, description="Collision objects by name."
     )
+    attached: dict[Name, Name | AttachedSpec] = Field(
+        default_factory=dict,
+        description="Objects of 'objects' held by the robot at the start, where they are: "
+        "{object: link} or {object: {link, touch_links}} (MoveIt's attached objects).",
+    )
+    allowed_collisions: list[Annotated[tuple[Name, Name], Len(2, 2)]] = Field(
+        default_factory=list,
+        description="Pairs of links, objects, groups or end effectors allowed to touch "
+        "('*': anything), e.g. [[object, hand], [ball, '*']] (the allowed-collision matrix).",
+    )
+
+    @model_validator(mode="after")
+    def _attached_objects_exist(self) -> Self:
+        for name in self.attached:
+            if name not in self.objects:
+                known = ", ".join(sorted(self.objects)) or "none"
+                raise spec_error(
+                    f"attached object '{name}' is not in 'objects' (objects: {known}); "
+                    "define it there with its pose at the start state"
+                )
+        return self
 
     def placement(self) -> tuple[list[str], dict[str, str]]:
         """The order objects are placed in, and the objects that cannot be placed.
