@@ -23,8 +23,14 @@ def render(res: Any, node: Any, prefix: str = "", last: bool = True, top: bool =
     Returns:
         One line per stage, the tree and the type separated by a tab (see :func:`align`).
     """
+    from taskc.compiler.user_properties import describe
+
     guide = "" if top else ("└─ " if last else "├─ ")
-    lines = [f"{prefix}{guide}{res.arrow(node)} {node.name}\t{node.template or node.type}"]
+    kind = node.template or node.type
+    user = describe(node.properties)
+    if user:
+        kind = f"{kind}  properties: {user}"
+    lines = [f"{prefix}{guide}{res.arrow(node)} {node.name}\t{kind}"]
     inner = prefix if top else prefix + ("   " if last else "│  ")
     for i, child in enumerate(node.children):
         lines.extend(render(res, child, inner, i == len(node.children) - 1, False))

@@ -21,6 +21,7 @@ from taskc.compiler.monitors import MonitorError, generated_value, resolve_monit
 from taskc.compiler.robot_names import config_path
 from taskc.compiler.scene import build_scene, placed_object
 from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
+from taskc.compiler.user_properties import exposed_name
 from taskc.core.container import ContainerBase
 from taskc.core.flags import Direction
 from taskc.core.stage import Stage
@@ -214,6 +215,8 @@ class Builder:
         self.stages[id(node)] = stage
         if isinstance(stage, ContainerBase):
             self.container_properties(node, stage)
+        else:
+            self.stage_user_properties(stage)
         return stage
 
     def engine(self, node: Node) -> Any:
@@ -233,25 +236,49 @@ class Builder:
             raise ConfigError([self.locate(node.origin, message)]) from None
 
     def container_properties(self, node: Node, stage: ContainerBase) -> None:
-        """Pass the inheritable properties down; set the ones this node defines."""
+        """Pass the inheritable and user properties down; set the ones this node defines.
+
+        A user property given as ``{from_parent: NAME}`` is the parent's ``NAME``
+        under this node's name for it (MTC's ``exposeTo(other, name, other_name)``).
+        """
         props = stage.properties
-        for name in INHERITABLE:
+        for name, value in node.properties.items():
+            source = exposed_name(value) if name not in INHERITABLE else None
+            if source is not None and name not in props:
+                props.declare(name)
+                props.property(name).configure_init_from("parent", source)
+        for name in (*INHERITABLE, *self.user_names):
             if name not in props:
                 props.declare(name)
                 props.configure_init_from("parent", [name])
         for name, value in node.properties.items():
-            props.set(name, self.value(node, name, value))
+            if name in INHERITABLE:
+                props.set(name, self.value(node, name, value))
+            elif exposed_name(value) is None:
+                props.set(name, self.resolve(node, value))
+
+    def stage_user_properties(self, stage: Stage) -> None:
+        """Let a primitive stage read every user property (``self.properties["prop1"]``)."""
+        props = stage.properties
+        for name in self.user_names:
+            if name not in props:
+                props.declare(name)
+                props.configure_init_from("parent", [name])
 
     def compile(self, seed: int) -> CompiledTask:
         """Build the whole task."""
         spec = self.loaded.spec
         self.root = expand(spec)
+        self.user_names = sorted(
+            {n for node in self.root.walk() for n in node.properties if n not in INHERITABLE}
+        )
         self.stages: dict[int, Stage] = {}
         children = [self.build(child) for child in self.root.children]
         task = Task(spec.task, children, seed=seed, pruning=spec.pruning, timeout=spec.timeout)
         self.stages[id(self.root)] = task.root
         self.container_properties(self.root, task.root)
         task.robot = self.robot  # type: ignore[attr-defined]
+        task.user_properties = tuple(self.user_names)  # type: ignore[attr-defined]
         from taskc.timing.toppra_timing import preload
 
         preload()  # toppra's import (~0.5 s) belongs to setting up, not to planning

@@ -21,8 +21,15 @@ def all_checks() -> list[Check]:
     from taskc.compiler.checks import check_robot_names
     from taskc.compiler.interfaces import check_interfaces
     from taskc.compiler.monitors import check_monitors
+    from taskc.compiler.user_properties import check_user_properties
 
-    return [*registered_checks(), check_robot_names, check_monitors, check_interfaces]
+    return [
+        *registered_checks(),
+        check_user_properties,
+        check_robot_names,
+        check_monitors,
+        check_interfaces,
+    ]
 
 
 def validate_task_file(

@@ -357,6 +357,7 @@ class _Recorder:
         )
         summary = {"name": task.name, "solutions": len(task.solutions), "planning_time_s": seconds}
         self.rec.log(TASK_ENTITY, rr.AnyValues(task=json.dumps(summary)), static=True)
+        user = _user_properties(task)
         for order, s in enumerate(stats):
             self.rec.log(
                 stage_entity(s.full_path),
@@ -372,6 +373,7 @@ class _Recorder:
                             "failures": s.num_failures,
                             "time_s": s.time_s,
                             "computes": s.num_computes,
+                            **({"properties": user[order]} if user.get(order) else {}),
                         }
                     )
                 ),
@@ -524,3 +526,18 @@ def record_plan(
         num_attempts=num_attempts,
         stage_paths=tuple(s.relative_path for s in stages),
     )
+
+
+def _user_properties(task: TaskLike) -> dict[int, dict[str, Any]]:
+    """The user properties set on each stage (by tree order), as the compiler named them."""
+    names = getattr(task, "user_properties", ())
+    root = getattr(task, "root", None)
+    if not names or root is None:
+        return {}
+    out: dict[int, dict[str, Any]] = {}
+    for order, stage in enumerate(root.iter_stages()):
+        props = stage.properties
+        mine = {n: props.get(n) for n in names if n in props and props.property(n).is_user_set()}
+        if mine:
+            out[order] = mine
+    return out

@@ -210,6 +210,7 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
                     num_failures=int(row["failures"]),
                     time_s=float(row["time_s"]),
                     kind=str(row.get("kind", "")),
+                    properties=dict(row.get("properties", {})),
                 )
                 stage_rows.append((int(row.get("order", len(stage_rows))), counts))
         if footer and any(cell for cell in data.get("recording_end", [])):

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import dataclass
-from typing import Protocol
+from dataclasses import dataclass, field
+from typing import Any, Protocol
 
 __all__ = ["StageCounts", "StageRow", "format_stage_tree", "stage_depth", "stage_name"]
 
@@ -43,6 +43,7 @@ class StageCounts:
         num_failures: Failed attempts.
         time_s: Seconds spent computing.
         kind: The stage's role, e.g. ``"generator"`` (``""`` if unknown).
+        properties: The user properties set on the stage (``properties:``), by name.
     """
 
     path: str
@@ -50,6 +51,7 @@ class StageCounts:
     num_failures: int
     time_s: float
     kind: str = ""
+    properties: dict[str, Any] = field(default_factory=dict)
 
 
 def stage_depth(path: str) -> int:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from pydantic import Field
+from pydantic import ConfigDict, Field
 
 from taskc.spec.fields import Name, PositiveInt, SpecModel
 from taskc.spec.geometry import IkFrame, PathConstraints, RobotState
@@ -12,8 +12,12 @@ class PropertiesSpec(SpecModel):
     """Properties inherited by the stages below that read them (MTC configureInitFrom(PARENT)).
 
     A stage's own key wins over an inherited value; the closest container wins
-    over the task.
+    over the task. Any other key is a user property (MTC's PropertyMap): any
+    YAML value, typed by the first value set, inherited like the built-in ones
+    and readable by plugin stages as ``self.properties["name"]``.
     """
+
+    model_config = ConfigDict(extra="allow", frozen=True)
 
     group: Name | None = Field(default=None, description="The planning group, e.g. panda_arm.")
     eef: Name | None = Field(default=None, description="The end effector, e.g. hand.")

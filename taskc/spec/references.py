@@ -10,7 +10,7 @@ from collections.abc import Iterator, Mapping
 
 from taskc.errors import Diagnostic, unknown_name
 from taskc.spec import registry
-from taskc.spec.properties import PropertiesSpec
+from taskc.spec.properties import INHERITABLE, PropertiesSpec
 from taskc.spec.stages.base import StageNode
 from taskc.spec.stages.containers import UseSpec
 from taskc.spec.validate import LoadedTask, register_check
@@ -107,7 +107,8 @@ def check_unused_properties(task: LoadedTask) -> Iterator[Diagnostic]:
         if isinstance(props, PropertiesSpec):
             holders.append((path, props, _reads_below(stage, spec.templates)))
     for path, props, reads in holders:
-        for name in sorted(props.model_fields_set - reads):
+        # User properties (keys that are no built-in) are for plugins and the recording.
+        for name in sorted((props.model_fields_set & set(INHERITABLE)) - reads):
             yield task.diagnostic(
                 (*path, "properties", name),
                 f"property '{name}' is not read by any stage below it",

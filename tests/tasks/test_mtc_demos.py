@@ -47,6 +47,7 @@ DEMOS: dict[str, int] = {
     "bw_add_object": 0,
     "multi_planner": 0,
     "cartesian_speed": 1,
+    "properties": 0,
     "constrained_scene_edit": 0,
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
