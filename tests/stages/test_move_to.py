@@ -264,7 +264,8 @@ def test_with_a_known_robot_bad_goals_are_init_errors_all_at_once() -> None:
         task.init()
     text = str(info.value)
     assert "unknown named state 'raedy' (did you mean 'ready'?)" in text
-    assert "goal panda_joint4 = 0.5 is outside its limits" in text
+    # A goal outside the limits is no init error: the stage fails when it plans (MTC).
+    assert "outside its limits" not in text
     assert "unknown group 'panda_armm' (did you mean 'panda_arm'?)" in text
 
 
