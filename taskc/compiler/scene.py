@@ -20,7 +20,6 @@ from taskc.compiler import convert
 from taskc.errors import ConfigError, Diagnostic
 from taskc.scene import PlanningScene, SceneError
 from taskc.scene.objects import CollisionObject
-from taskc.scene.serialize import ANY, apply_collision_pairs
 from taskc.scene.shapes import Box, Cylinder, Mesh, Shape, Sphere
 from taskc.spec.scene import SceneObject, SceneSpec
 from taskc.spec.source import YamlPath
@@ -160,9 +159,24 @@ def _hold(scene: PlanningScene, spec: SceneSpec, path: YamlPath, errors: _Errors
             (a, b) for a in _collision_links(scene, first) for b in _collision_links(scene, second)
         ]
         try:
-            scene = apply_collision_pairs(scene, expanded, True)
+            scene = _allow(scene, expanded)
         except SceneError as exc:
             errors.add((*path, "allowed_collisions", i), str(exc))
+    return scene
+
+
+ANY = "*"
+"""In an allowed-collision pair: everything."""
+
+
+def _allow(scene: PlanningScene, pairs: list[tuple[str, str]]) -> PlanningScene:
+    for a, b in pairs:
+        if a == ANY and b == ANY:
+            scene = scene.allow_all([*scene.links, *scene.object_names()])
+        elif ANY in (a, b):
+            scene = scene.allow_all(b if a == ANY else a)
+        else:
+            scene = scene.allow(a, b)
     return scene
 
 

@@ -62,7 +62,7 @@ def test_invalid_values_are_config_errors():
         ConfigError, match="joint_interpolation planner: max_step: must be greater than 0, got 0"
     ):
         make_solver("joint_interpolation", {"max_step": 0})
-    with pytest.raises(ConfigError, match="max_cartesian_speed must not be negative"):
+    with pytest.raises(ConfigError, match=r"max_cartesian_speed: must be at least 0, got -0\.5"):
         make_solver("cartesian", {"max_cartesian_speed": -0.5})
     solver = make_solver(
         "cartesian", {"max_cartesian_speed": 0.5, "cartesian_speed_limited_link": "panda_hand"}
