@@ -37,7 +37,7 @@ from taskc.solvers.base import (
     SolverResult,
 )
 from taskc.solvers.constraints import (
-    BoundConstraint,
+    BoundPathConstraint,
     bind_constraints,
     constraint_problem,
     full_state_problem,
@@ -212,7 +212,7 @@ class LinSolver(Solver):
         idx: IntArray,
         times: FloatArray,
         positions: FloatArray,
-        constraints: list[BoundConstraint],
+        constraints: list[BoundPathConstraint],
         t0: float,
     ) -> SolverResult:
         robot = robot_of(scene)
