@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +34,7 @@ from taskc.robot.loader import bundled_robots, load_robot
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.scene.serialize import scene_from_dict
+from taskc.timing.cartesian_speed import link_speeds
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -106,6 +107,7 @@ class _Replay:
         self.document = document
         self.robot = robot
         self.base_dir = base_dir
+        self.file = file
         self.options = options
         names = robot.joint_names
         index = {n: i for i, n in enumerate(names)}
@@ -151,6 +153,15 @@ class _Replay:
         if solution.start is not None:  # the solution's own start state
             q[self.order] = solution.start.positions
             scene = scene.with_state(q)
+        if solution.scene is not None:  # the solution's own start scene
+            scene = scene_from_dict(
+                self.robot,
+                solution.scene,
+                q,
+                path=f"solutions[{number}].scene",
+                base_dir=self.base_dir,
+                file=self.file,
+            )
         velocity: FloatArray | None = np.zeros_like(q)
         tracker = CollisionTracker()
         start_issues = check_positions(np.zeros(1), q[None], self.limits, opts.position_tolerance)
@@ -170,7 +181,9 @@ class _Replay:
                     scene.with_state(q), segment.scene_change, opts, path, self.base_dir
                 )
                 issues: list[Issue] = [(None, k, m) for k, m in problems]
-                issues += [(t, "collision", m) for t, m in tracker.check(scene, [None], q[None])]
+                if not _same_edit_continues(solution.segments, j):
+                    found = tracker.check(scene, [None], q[None])
+                    issues += [(t, "collision", m) for t, m in found]
                 add(j, segment.stage, issues)
                 continue
             motions += 1
@@ -273,7 +286,46 @@ class _Replay:
             dense_t, dense_q = densify(np.arange(len(times), dtype=float), states, self.max_steps)
             dense_t = np.interp(dense_t, np.arange(len(times), dtype=float), times)
         issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
+        if segment.cartesian_speed_limit is not None and timed:
+            issues += self._speed(segment, states, times)
         return issues, states[-1].copy(), end_velocity
+
+    def _speed(
+        self, segment: TrajectorySegment, states: FloatArray, times: FloatArray
+    ) -> list[Issue]:
+        """The stated link speed limit, against the link's speed between waypoints (FK)."""
+        limit = segment.cartesian_speed_limit
+        assert limit is not None
+        if limit.link not in self.robot.frames:
+            return [(0.0, "cartesian_speed", f"cartesian_speed_limit: unknown link '{limit.link}'")]
+        every = np.arange(states.shape[1])
+        speeds = link_speeds(self.robot, states[0], every, states, times, limit.link)
+        k = int(np.argmax(speeds))
+        allowed = limit.max_speed * (1.0 + self.options.limit_margin)
+        if speeds[k] <= allowed:
+            return []
+        message = (
+            f"{limit.link} moves at {speeds[k]:.4g} m/s between waypoints {k} and {k + 1}, "
+            f"over its limit {limit.max_speed:g} m/s (+{self.options.limit_margin:.0%})"
+        )
+        return [(float(times[k]), "cartesian_speed", message)]
+
+
+def _same_edit_continues(segments: Sequence[object], j: int) -> bool:
+    """Whether segment ``j + 1`` is another scene change of segment ``j``'s stage.
+
+    One stage's scene changes (a ``modify_scene`` that adds, attaches and allows)
+    are one edit, as a planning-scene diff is in MoveIt: the scene is
+    collision-checked after the last of them, not between them.
+    """
+    if j + 1 >= len(segments):
+        return False
+    this, following = segments[j], segments[j + 1]
+    return (
+        isinstance(this, SceneChangeSegment)
+        and isinstance(following, SceneChangeSegment)
+        and following.stage == this.stage
+    )
 
 
 def check_document(

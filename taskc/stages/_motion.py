@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -114,9 +115,21 @@ def group_problem(robot: RobotModel, group: str) -> str:
 
 
 def joint_values_problem(
-    robot: RobotModel, group: str, values: Mapping[str, float], *, what: str = "goal"
+    robot: RobotModel,
+    group: str,
+    values: Mapping[str, float],
+    *,
+    what: str = "goal",
+    limits: bool = True,
 ) -> str:
     """Why ``{joint: value}`` is no valid goal of ``group`` (unknown joint, other group, limits).
+
+    Args:
+        robot: The robot.
+        group: The planning group.
+        values: Joint values by name.
+        what: How the values are named in the text.
+        limits: Also check the position limits.
 
     Returns:
         The first problem, or ``""``.
@@ -132,7 +145,7 @@ def joint_values_problem(
             return f"{what} joint '{joint}' is not part of group '{group}' ({', '.join(names)})"
         i = robot.joint_index(joint)
         low, high = float(robot.lower[i]), float(robot.upper[i])
-        if not low - 1e-9 <= float(value) <= high + 1e-9:
+        if limits and not low - 1e-9 <= float(value) <= high + 1e-9:
             return (
                 f"{what} {joint} = {float(value):.4g} is outside its limits [{low:.4g}, {high:.4g}]"
             )
@@ -212,9 +225,7 @@ def timed_trajectory(
     for row, q in ((0, start_q), (-1, reached)):
         if np.abs(positions[row] - q[idx]).max() <= JOIN_TOLERANCE:
             positions[row] = q[idx]
-    traj = JointTrajectory(
-        traj.joint_names, positions, traj.times, traj.velocities, traj.accelerations
-    )
+    traj = replace(traj, positions=positions)
     return (traj.reversed() if backward else traj), reached
 
 

@@ -127,6 +127,18 @@ def test_a_trajectory_through_the_table_is_found(panda):
     assert 0.0 < first < report.solutions[0].duration_s
 
 
+def test_a_collision_only_between_waypoints_is_found(panda):
+    document = build.past_a_post(panda)
+    segment = document.solutions[0].segments[0]
+    assert len(segment.points) == 3
+    waypoint_times = [p.t for p in segment.points]
+    report = check(document)
+    collisions = [f for f in report.findings if f.kind == "collision"]
+    assert "panda_hand collides with post" in [f.message for f in collisions]
+    assert all(f.time is not None and f.time not in waypoint_times for f in collisions)
+    assert all(0.0 < f.time < waypoint_times[1] for f in collisions if f.time is not None)
+
+
 def test_an_attached_object_hitting_an_obstacle_is_found(panda):
     report = check(build.pick(panda, obstacle=True))
     assert [(f.segment, f.stage, f.message) for f in report.findings] == [
@@ -211,6 +223,46 @@ def test_objects_added_moved_and_removed_are_replayed(panda):
     assert "panda_leftfinger collides with box" in [f.message for f in report.findings]
     del segments[1]
     assert check(data).ok
+
+
+@pytest.mark.parametrize("stages", [("edit", "edit"), ("add", "allow")])
+def test_one_stages_scene_changes_are_checked_after_the_last(panda, stages):
+    # An object added inside the hand and allowed to touch it: within one stage one edit
+    # (MoveIt applies a scene diff at once); across two stages the first scene collides.
+    data, segments = corrupted(build.simple_move(panda))
+    at_hand = {"box": [0.02, 0.02, 0.02], "pose": {"frame": "panda_hand_tcp", "xyz": [0, 0, 0]}}
+    pairs = [["box", link] for link in build.HAND_LINKS]
+    segments[:0] = [
+        {"stage": stages[0], "scene_change": {"add_object": {"box": at_hand}}},
+        {"stage": stages[1], "scene_change": {"allow_collisions": pairs}},
+    ]
+    report = check(data)
+    if stages[0] == stages[1]:
+        assert report.ok, texts(report)
+    else:
+        assert {(f.segment, f.kind) for f in report.findings} == {(0, "collision")}
+
+
+def test_a_stated_cartesian_speed_limit_is_verified(panda):
+    import numpy as np
+
+    data, segments = corrupted(build.simple_move(panda))
+    # the hand's peak speed between waypoints, by FK, independently of the check
+    robot_q = panda.state("ready")
+    idx = [panda.joint_index(n) for n in segments[0]["joint_names"]]
+    xyz, times = [], []
+    for point in segments[0]["points"]:
+        robot_q[idx] = point["positions"]
+        xyz.append(panda.fk(robot_q, "panda_hand").translation)
+        times.append(point["t"])
+    peak = float((np.linalg.norm(np.diff(xyz, axis=0), axis=1) / np.diff(times)).max())
+    segments[0]["cartesian_speed_limit"] = {"link": "panda_hand", "max_speed": peak * 1.005}
+    assert check(data).ok
+    segments[0]["cartesian_speed_limit"] = {"link": "panda_hand", "max_speed": peak / 1.02}
+    [finding] = check(data).findings
+    assert finding.kind == "cartesian_speed"
+    assert finding.message.startswith("panda_hand moves at ")
+    assert f"over its limit {peak / 1.02:g} m/s (+1%)" in finding.message
 
 
 def test_a_toppra_timed_motion_passes_and_twice_as_fast_does_not(panda):

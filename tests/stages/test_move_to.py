@@ -242,7 +242,7 @@ def test_unknown_named_state_is_a_clear_failure() -> None:
 def test_goal_outside_joint_limits_is_a_clear_failure() -> None:
     stage = MoveTo("move", planner=joint_planner(), group=GROUP, goal={"panda_joint4": 0.5})
     assert failure_comments(stage, extended()) == [
-        "goal panda_joint4 = 0.5 is outside its limits [-3.072, -0.0698]"
+        "Waypoint is out of bounds: goal panda_joint4 = 0.5 is outside its limits [-3.072, -0.0698]"
     ]
 
 
@@ -264,7 +264,8 @@ def test_with_a_known_robot_bad_goals_are_init_errors_all_at_once() -> None:
         task.init()
     text = str(info.value)
     assert "unknown named state 'raedy' (did you mean 'ready'?)" in text
-    assert "goal panda_joint4 = 0.5 is outside its limits" in text
+    # A goal outside the limits is no init error: the stage fails when it plans (MTC).
+    assert "outside its limits" not in text
     assert "unknown group 'panda_armm' (did you mean 'panda_arm'?)" in text
 
 

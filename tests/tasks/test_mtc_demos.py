@@ -44,6 +44,11 @@ DEMOS: dict[str, int] = {
     "merger": 0,
     "compute_ik": 4,
     "constrained": 1,
+    "bw_add_object": 0,
+    "multi_planner": 0,
+    "cartesian_speed": 1,
+    "properties": 0,
+    "constrained_scene_edit": 0,
 }
 """The demos and the ``--max-solutions`` each is planned with (0: exhaustive)."""
 
@@ -161,7 +166,11 @@ def test_every_demo_is_in_tasks() -> None:
     assert {p.stem for p in TASKS.glob("*.yaml")} >= set(DEMOS)
 
 
-@pytest.mark.parametrize("name", sorted(DEMOS))
+WARNED = {"alternatives", "multi_planner"}
+"""Demos with an intended warning (a goal outside the joint limits, as upstream)."""
+
+
+@pytest.mark.parametrize("name", sorted(set(DEMOS) - WARNED))
 def test_demo_validates_without_warnings(name: str) -> None:
     """No property of a port goes unread."""
     result = CliRunner().invoke(app, ["validate", str(TASKS / f"{name}.yaml")])
@@ -231,6 +240,28 @@ def test_cartesian_moves_the_hand_as_stated(panda: RobotModel, planned: Planned)
     assert end_of(document, solution) == pytest.approx(start_of(document, solution), abs=1e-2)
 
 
+def test_cartesian_speed_keeps_the_hand_below_its_limit(
+    panda: RobotModel, planned: Planned
+) -> None:
+    """cartesian.py: every Cartesian motion records 0.1 m/s for panda_hand and keeps it."""
+    document = planned("cartesian_speed")
+    (solution,) = document.solutions
+    q = start_of(document, solution)
+    for segment in motions(solution):
+        path = states(document, segment, q)
+        q = path[-1]
+        if segment.stage == "moveTo ready":
+            assert segment.cartesian_speed_limit is None
+            continue
+        limit = segment.cartesian_speed_limit
+        assert limit is not None and (limit.link, limit.max_speed) == ("panda_hand", 0.1)
+        xyz = np.array([p.translation for p in link_path(panda, document, path, "panda_hand")])
+        speed = np.linalg.norm(np.diff(xyz, axis=0), axis=1) / np.diff(segment.times())
+        assert speed.max() <= 0.1 * 1.01
+        if segment.stage in ("x +0.2", "y -0.3"):  # long enough to be limited by it
+            assert speed.max() >= 0.1 * 0.99
+
+
 @pytest.mark.slow
 def test_modular_runs_the_template_five_times(panda: RobotModel, planned: Planned) -> None:
     """Five instances of the module, each x, y, rz and back to ready."""
@@ -258,10 +289,9 @@ def test_fallbacks_move_to_falls_through_to_the_first_planner_that_succeeds(
     used: dict[str, str] = {}
     for solution in document.solutions:
         q = start_of(document, solution)
-        boxed = any(
-            isinstance(s, SceneChangeSegment) and s.scene_change.add_object is not None
-            for s in solution.segments
-        )
+        # The fixed state's own scene is the solution's start scene (MTC's start_scene).
+        boxed = solution.scene is not None and "box" in solution.scene.get("objects", {})
+        assert not any(isinstance(s, SceneChangeSegment) for s in solution.segments)
         if boxed:
             initial = "collision avoidance"
         elif q[j4] == pytest.approx(-0.0698):
@@ -353,20 +383,61 @@ def term_value(
     return sum(float(np.linalg.norm(b.translation - a.translation)) for a, b in poses)
 
 
-def test_alternatives_offers_both_goals(panda: RobotModel, planned: Planned) -> None:
-    """Both joint goals are solutions, ranked by path length."""
+def test_alternatives_goal_outside_the_limits_fails_and_the_other_solves(
+    planned: Planned,
+) -> None:
+    """Goal 2's panda_joint1 = -3.0: 1 solution (goal 1) and 1 failure, as upstream."""
     document = planned("alternatives")
-    stages = sorted(motions(s)[0].stage for s in document.solutions)
-    assert stages == ["Alternatives/move to goal 1", "Alternatives/move to goal 2"]
+    (solution,) = document.solutions
+    assert [m.stage for m in motions(solution)] == ["Alternatives/move to goal 1"]
     names = document.joint_names
-    goals = {
-        "Alternatives/move to goal 1": [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0],
-        "Alternatives/move to goal 2": [-2.8973, -1.0, 0.0, -2.0, 1.0, 2.0, 0.5],
-    }
     arm = [names.index(f"panda_joint{i}") for i in range(1, 8)]
-    for solution in document.solutions:
-        stage = motions(solution)[0].stage
-        assert end_of(document, solution)[arm] == pytest.approx(goals[stage], abs=1e-6)
+    goal = [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0]
+    assert end_of(document, solution)[arm] == pytest.approx(goal, abs=1e-6)
+    stats = {s.path: s for s in document.statistics.stages} if document.statistics else {}
+    second = stats["Alternatives/move to goal 2"]
+    assert (second.solutions, second.failures) == (0, 1)
+
+
+def test_multi_planner_reaches_goal_1_by_ptp_and_goal_2_fails(
+    panda: RobotModel, planned: Planned
+) -> None:
+    """PTP (tried first) reaches goal 1 on one synchronized profile; goal 2 is out of bounds."""
+    document = planned("multi_planner")
+    (solution,) = document.solutions
+    (motion,) = motions(solution)
+    assert motion.stage == "Alternatives/move to goal 1"
+    positions = motion.positions()
+    moving = np.abs(positions[-1] - positions[0]) > 1e-9  # panda_joint3 stays at 0
+    progress = (positions[:, moving] - positions[0, moving]) / (
+        positions[-1, moving] - positions[0, moving]
+    )
+    assert np.allclose(progress, progress[:, :1], atol=1e-6)  # all joints on one profile
+    names = document.joint_names
+    arm = [names.index(f"panda_joint{i}") for i in range(1, 8)]
+    goal = [1.0, -1.0, 0.0, -2.5, 1.0, 1.0, 1.0]
+    assert end_of(document, solution)[arm] == pytest.approx(goal, abs=1e-9)
+    stats = {s.path: s for s in document.statistics.stages} if document.statistics else {}
+    assert (
+        stats["Alternatives/move to goal 2"].solutions,
+        stats["Alternatives/move to goal 2"].failures,
+    ) == (0, 1)
+
+
+def test_alternatives_warns_about_the_goal_outside_the_limits() -> None:
+    """``validate`` warns (joint, value, limits) and passes; ``--strict`` fails on it."""
+    path = TASKS / "alternatives.yaml"
+    line = next(i for i, t in enumerate(path.read_text().splitlines(), 1) if "-3.0  " in t)
+    result = CliRunner().invoke(app, ["validate", str(path)])
+    assert result.exit_code == 0, result.output
+    expected = (
+        f"{path}:{line}:27: warning: stages[1].stages[1].goal.joints.panda_joint1: "
+        "panda_joint1 = -3 is outside its limits [-2.8973, 2.8973]; this goal fails when planned"
+    )
+    assert result.stdout.splitlines() == [expected]
+    strict = CliRunner().invoke(app, ["validate", "--strict", str(path)])
+    assert strict.exit_code == 1
+    assert strict.stdout.splitlines() == [expected.replace(": warning: ", ": error: ")]
 
 
 def test_fallbacks_uses_the_first_child_that_succeeds(panda: RobotModel, planned: Planned) -> None:
@@ -478,3 +549,61 @@ def test_constrained_demo_within_moveits_tolerances_at_every_waypoint(
     for pose in hand:
         error = _moveit_error(box, pose.rotation @ in_hand, parameterization)
         assert np.all(error <= tolerances + 1e-9), error
+
+
+# ------------------------------------------------------ scene-change regressions
+
+
+def _oracle_world_pairs(
+    robot: RobotModel, document: SolutionDocument, scene: dict, qs: np.ndarray
+) -> set[tuple[str, str]]:
+    """Robot-world contacts along ``qs`` (linearly densified), by python-fcl's own replay."""
+    from taskc.scene import Box, Sphere
+    from tests.scene.scene_oracle import Oracle
+
+    oracle = Oracle.for_robot(robot)
+    for name, entry in scene.get("objects", {}).items():
+        shape = Box(tuple(entry["box"])) if "box" in entry else Sphere(entry["sphere"]["radius"])
+        pose = pin.XYZQUATToSE3([*entry["pose"]["xyz"], *entry["pose"]["quat"]])
+        oracle.add_world(name, shape, pose.homogeneous)
+    world = set(scene.get("objects", {}))
+    dense = [qs[0]] + [a + f * (b - a) for a, b in itertools.pairwise(qs) for f in STEPS]
+    found: set[tuple[str, str]] = set()
+    for q in dense:
+        found |= {p for p in oracle.colliding(robot_q(robot, document, q)) if world & set(p)}
+    return found
+
+
+STEPS = np.linspace(0.05, 1.0, 20)
+
+
+def test_bw_add_object_starts_without_the_block(panda: RobotModel, planned: Planned) -> None:
+    """MTC's test_bw_add_object: the start scene has only "box"; the edit adds "block"."""
+    document = planned("bw_add_object")
+    (solution,) = document.solutions
+    assert set(document.scene["objects"]) == {"box", "block"}  # the current state's scene
+    assert solution.scene is not None
+    assert set(solution.scene["objects"]) == {"box"}
+    kinds = [
+        ("motion", s.stage) if isinstance(s, TrajectorySegment) else (s.scene_change.kind, s.stage)
+        for s in solution.segments
+    ]
+    assert kinds == [("motion", "move"), ("add_object", "add block")]
+    change = solution.segments[1]
+    assert isinstance(change, SceneChangeSegment)
+    assert set(change.scene_change.add_object or {}) == {"block"}
+    # An independent replay (own kinematics, python-fcl) finds no contact in the
+    # solution's start scene, and the hand's start would be inside the block.
+    (motion,) = motions(solution)
+    qs = states(document, motion, start_of(document, solution))
+    assert _oracle_world_pairs(panda, document, solution.scene, qs) == set()
+    assert ("block", "panda_hand") in _oracle_world_pairs(panda, document, document.scene, qs[:1])
+
+
+def test_one_scene_edit_with_several_changes_is_checked_once(planned: Planned) -> None:
+    """constrained.py's add + attach + allow: the fingers touch the box only within the edit."""
+    document = planned("constrained_scene_edit")
+    (solution,) = document.solutions
+    edit = [s for s in solution.segments if isinstance(s, SceneChangeSegment)]
+    assert {s.stage for s in edit} == {"modify planning scene"}
+    assert [s.scene_change.kind for s in edit] == ["add_object", "attach", "allow_collisions"]
