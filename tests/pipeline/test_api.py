@@ -157,7 +157,7 @@ def test_plan_result_arrays_and_order() -> None:
 
 @pytest.mark.slow
 def test_solutions_are_cost_sorted() -> None:
-    result = taskc.load(ROOT / "tasks" / "alternatives.yaml").plan(seed=1)
+    result = taskc.load(ROOT / "tasks" / "pick_place.yaml").plan(max_solutions=3, seed=1)
     costs = [s.cost for s in result.solutions]
     assert len(costs) >= 2 and costs == sorted(costs)
 
