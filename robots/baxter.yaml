@@ -3,6 +3,8 @@ name: baxter
 description: Rethink Robotics Baxter, two 7-DoF arms with electric parallel grippers
 urdf: {package: example-robot-data, path: robots/baxter_description/urdf/baxter.urdf}
 srdf: {package: example-robot-data, path: robots/baxter_description/srdf/baxter_manipulation.srdf}
+# Its groups and states name joints "baxter/left_s0", ..., not this URDF's: take only the pairs.
+from_srdf: [disabled_collisions, passive_joints]
 groups:
   left_arm: {chain: {base: torso, tip: left_gripper}}
   right_arm: {chain: {base: torso, tip: right_gripper}}

@@ -56,6 +56,9 @@ def load_document_robot(
     """
     reference = document.robot
     notes: list[str] = []
+    if reference.sources is not None:
+        robot = load_robot(reference.sources, base_dir=base_dir)
+        return robot, [f"robot sources {reference.sources}"]
     if reference.config is not None:
         config = Path(reference.config).expanduser()
         config = config if config.is_absolute() else base_dir / config

@@ -18,7 +18,7 @@ from typing import Any
 
 from taskc.compiler import convert
 from taskc.compiler.monitors import MonitorError, generated_value, resolve_monitor
-from taskc.compiler.robot_names import config_path
+from taskc.compiler.robot_names import robot_source
 from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
 from taskc.core.container import ContainerBase
 from taskc.core.flags import Direction
@@ -81,7 +81,8 @@ class Builder:
 
         self.loaded = loaded
         spec = loaded.spec
-        self.robot = load_robot(config_path(spec.robot, loaded.directory or "."))
+        base_dir = loaded.directory or "."
+        self.robot = load_robot(robot_source(spec.robot, base_dir), base_dir=base_dir)
         q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
         self.start_scene = scene_from_dict(
             self.robot, convert.plain(spec.scene), q, base_dir=loaded.directory or "."

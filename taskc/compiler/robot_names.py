@@ -4,8 +4,9 @@ Building a ``RobotModel`` imports Pinocchio and parses the URDF (about half a
 second); ``taskc validate`` needs only names and joint limits. The first load of
 a robot writes them to ``$TASKC_CACHE_DIR`` (default ``$XDG_CACHE_HOME/taskc``,
 else ``~/.cache/taskc``) together with the size and modification time of every
-file they came from (config, URDF, SRDF); a later load reads that file when all
-of them are unchanged, and rebuilds it otherwise. A cache that cannot be
+file they came from (config, URDF and xacro includes, SRDF, joint limits); a
+later load reads that file when all of them are unchanged, and rebuilds it
+otherwise. A cache that cannot be
 written is skipped silently.
 """
 
@@ -19,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
+from taskc.robot.config import RobotSources
 
 FORMAT = "taskc.robot-names/1"
 
@@ -65,11 +67,20 @@ class RobotNames:
 
 def cache_dir() -> Path:
     """Where robot name files are cached."""
-    explicit = os.environ.get("TASKC_CACHE_DIR")
-    if explicit:
-        return Path(explicit)
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "taskc"
+    from taskc.robot import resources
+
+    return resources.cache_dir()
+
+
+def robot_source(
+    robot: str | RobotSources, base_dir: str | os.PathLike[str] = "."
+) -> Path | RobotSources:
+    """What ``load_robot`` takes for a task's ``robot:``: a config file, or the sources mapping.
+
+    Raises:
+        RobotConfigError: No such bundled robot or file (with the closest bundled name).
+    """
+    return robot if isinstance(robot, RobotSources) else config_path(robot, base_dir)
 
 
 def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Path:
@@ -101,9 +112,19 @@ def _stamp(path: Path) -> list[Any]:
     return [str(path), st.st_mtime_ns, st.st_size]
 
 
-def _cache_file(config: Path) -> Path:
-    digest = hashlib.sha1(str(config).encode()).hexdigest()[:16]
-    return cache_dir() / f"robot-{config.stem}-{digest}.json"
+def _key(source: Path | RobotSources, base_dir: Path, xacro_args: dict[str, str]) -> str:
+    if isinstance(source, Path):
+        text = str(source)
+    else:
+        data = source.model_dump(exclude_defaults=True)
+        text = json.dumps([str(base_dir), data], sort_keys=True, default=str)
+    return text + "\n" + json.dumps(sorted(xacro_args.items()))
+
+
+def _cache_file(source: Path | RobotSources, key: str) -> Path:
+    digest = hashlib.sha1(key.encode()).hexdigest()[:16]
+    stem = source.stem if isinstance(source, Path) else "moveit"
+    return cache_dir() / f"robot-{stem}-{digest}.json"
 
 
 def _read(cache: Path) -> RobotNames | None:
@@ -120,10 +141,12 @@ def _read(cache: Path) -> RobotNames | None:
         return None
 
 
-def _from_model(config: Path) -> tuple[RobotNames, list[Path]]:
+def _from_model(
+    source: Path | RobotSources, base_dir: Path, xacro_args: dict[str, str]
+) -> tuple[RobotNames, list[Path]]:
     from taskc.robot import load_robot
 
-    robot = load_robot(config)
+    robot = load_robot(source, base_dir=base_dir, xacro_args=xacro_args)
     names = RobotNames(
         name=robot.name,
         groups={g: list(v.joint_names) for g, v in robot.groups.items()},
@@ -149,31 +172,39 @@ def _from_model(config: Path) -> tuple[RobotNames, list[Path]]:
         },
         mimic={m.name: m.primary for m in robot.mimic_joints.values()},
     )
-    sources = [p for p in (robot.config_path, robot.urdf_path, robot.srdf_path) if p is not None]
-    return names, [Path(p) for p in sources]
+    return names, list(robot.origin.source_files)
 
 
-_MEMO: dict[Path, RobotNames] = {}
+_MEMO: dict[str, RobotNames] = {}
 
 
-def robot_names(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> RobotNames:
+def robot_names(
+    robot: str | RobotSources,
+    base_dir: str | os.PathLike[str] = ".",
+    xacro_args: dict[str, str] | None = None,
+) -> RobotNames:
     """The names of a robot, from the disk cache when its files are unchanged.
 
     Args:
-        name_or_path: A bundled robot's name or a config path (relative to ``base_dir``).
+        robot: A bundled robot's name, a config path (relative to ``base_dir``) or a
+            task's ``robot:`` mapping (``moveit_config``, ...).
         base_dir: The task file's directory.
+        xacro_args: ``xacro:arg`` values given on the command line.
 
     Raises:
         RobotConfigError: The robot does not exist or its config is invalid.
     """
-    config = config_path(name_or_path, base_dir)
-    found = _MEMO.get(config)
+    args = dict(xacro_args or {})
+    base = Path(base_dir).resolve()
+    source = robot_source(robot, base)
+    key = _key(source, base, args)
+    found = _MEMO.get(key)
     if found is not None:
         return found
-    cache = _cache_file(config)
+    cache = _cache_file(source, key)
     found = _read(cache)
     if found is None:
-        found, sources = _from_model(config)
+        found, sources = _from_model(source, base, args)
         try:
             cache.parent.mkdir(parents=True, exist_ok=True)
             data = {
@@ -186,5 +217,5 @@ def robot_names(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Ro
             os.replace(tmp, cache)
         except OSError:
             pass
-    _MEMO[config] = found
+    _MEMO[key] = found
     return found

@@ -305,8 +305,10 @@ def robot_reference(robot: RobotModel, out_dir: str | os.PathLike[str]) -> Robot
     """
     from taskc.robot import resources
 
-    urdf = str(robot.urdf_path) if robot.urdf_path else None
+    urdf = str(robot.origin.given_urdf or robot.urdf_path)
     srdf = str(robot.srdf_path) if robot.srdf_path else None
+    if robot.origin.inline is not None:
+        return RobotReference(name=robot.name, urdf=urdf, srdf=srdf, sources=robot.origin.inline)
     config = Path(robot.config_path).resolve()
     bundled = resources.bundled_dir().resolve()
     if config.parent == bundled:

@@ -79,6 +79,11 @@ class RobotReference(FileModel):
     )
     urdf: Text | None = Field(default=None, description="The URDF used (informational).")
     srdf: Text | None = Field(default=None, description="The SRDF used (informational).")
+    sources: dict[str, Any] | None = Field(
+        default=None,
+        description="A robot given by its sources (a task's robot: {moveit_config: ...}): "
+        "that mapping, with absolute paths and the xacro arguments used.",
+    )
 
 
 class StartState(FileModel):

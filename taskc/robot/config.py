@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
@@ -32,22 +32,21 @@ class ChainSpec(_Strict):
 
 
 class GroupSpec(_Strict):
-    """A planning group: exactly one of ``chain``, ``joints`` or ``subgroups``."""
+    """A planning group: the union of a chain, joints, links' joints and subgroups (as SRDF)."""
 
     chain: ChainSpec | None = Field(default=None, description="A base-to-tip kinematic chain.")
     joints: list[str] | None = Field(default=None, description="An explicit list of joints.")
+    links: list[str] | None = Field(
+        default=None, description="Links whose parent joints the group moves (as MoveIt's)."
+    )
     subgroups: list[str] | None = Field(
         default=None, description="The union of other groups, e.g. both arms."
     )
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> GroupSpec:
-        given = [k for k in ("chain", "joints", "subgroups") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ValueError(
-                "a group needs exactly one of 'chain', 'joints' or 'subgroups'"
-                + (f" (got {', '.join(given)})" if given else "")
-            )
+    def _at_least_one(self) -> GroupSpec:
+        if all(getattr(self, k) is None for k in ("chain", "joints", "links", "subgroups")):
+            raise ValueError("a group needs 'chain', 'joints', 'links' or 'subgroups'")
         return self
 
 
@@ -71,16 +70,76 @@ class ToolFrameSpec(_Strict):
     )
 
 
-class RobotConfig(_Strict):
-    """A robot: a URDF plus the planning semantics MoveIt keeps in its SRDF and configs."""
+SrdfPart = Literal[
+    "groups", "end_effectors", "named_states", "passive_joints", "disabled_collisions"
+]
+SRDF_PARTS: tuple[SrdfPart, ...] = get_args(SrdfPart)
+"""The parts of an SRDF a robot can take (``from_srdf``)."""
 
-    name: str = Field(description="The robot's name (the file stem for bundled robots).")
-    description: str = Field(default="", description="One line shown by `taskc robots`.")
-    urdf: FileRef = Field(description="The URDF; package:// mesh paths resolve without ROS.")
-    srdf: FileRef | None = Field(
-        default=None, description="An SRDF whose disable_collisions and passive joints are used."
+
+class RobotSources(_Strict):
+    """Where a robot's files are: a MoveIt config package, or its URDF, SRDF and limits.
+
+    This is also what a task's ``robot:`` mapping holds. Paths are relative to the
+    file that names them.
+    """
+
+    moveit_config: str | None = Field(
+        default=None,
+        description="A MoveIt config package: config/*.srdf[.xacro], config/*.urdf[.xacro] "
+        "and config/joint_limits.yaml are used unless urdf/srdf/joint_limits name others.",
     )
-    groups: dict[str, GroupSpec] = Field(description="Planning groups by name.")
+    urdf: FileRef | None = Field(
+        default=None, description="The URDF or .urdf.xacro (required without moveit_config)."
+    )
+    srdf: FileRef | None = Field(
+        default=None,
+        description="An SRDF (or .srdf.xacro): groups, end effectors, group states, virtual "
+        "and passive joints and disabled collisions.",
+    )
+    from_srdf: list[SrdfPart] = Field(
+        default_factory=lambda: list(SRDF_PARTS),
+        description="What is taken from the SRDF (default: all of it).",
+    )
+    joint_limits: str | None = Field(
+        default=None,
+        description="MoveIt's joint_limits.yaml: velocity and acceleration limits, and its "
+        "scaling factors as the planners' defaults.",
+    )
+    package_dirs: list[str] = Field(
+        default_factory=list,
+        description="Folders where package://NAME/ and $(find NAME) resolve: a folder NAME "
+        "in them, or one whose package.xml declares NAME.",
+    )
+    xacro_args: dict[str, str] = Field(
+        default_factory=dict, description="Values of the xacro files' xacro:arg (NAME: VALUE)."
+    )
+
+    @model_validator(mode="after")
+    def _has_urdf(self) -> RobotSources:
+        if self.urdf is None and self.moveit_config is None:
+            raise ValueError("a robot needs 'moveit_config' or 'urdf'")
+        return self
+
+
+class _Named(_Strict):
+    name: str | None = Field(
+        default=None,
+        description="The robot's name (default: the SRDF's, else the URDF's robot name).",
+    )
+    description: str = Field(default="", description="One line shown by `taskc robots`.")
+
+
+class RobotConfig(RobotSources, _Named):
+    """A robot: a URDF plus the planning semantics MoveIt keeps in its SRDF and configs.
+
+    Groups, end effectors and named states add to the SRDF's; an entry of the same
+    name replaces the SRDF's.
+    """
+
+    groups: dict[str, GroupSpec] = Field(
+        default_factory=dict, description="Planning groups by name (in addition to the SRDF's)."
+    )
     end_effectors: dict[str, EndEffectorSpec] = Field(
         default_factory=dict, description="End effectors by name."
     )

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from taskc.errors import Diagnostic, RobotConfigError
 from taskc.robot.yamlmarks import MarkedDocument, YamlPath, format_path
+
+if TYPE_CHECKING:
+    from taskc.robot.srdf import Place
 
 
 class Reporter:
@@ -15,16 +18,35 @@ class Reporter:
     Attributes:
         path: The config file.
         doc: Its parsed document (set once parsed).
+        origins: Entries that came from another file (SRDF, joint_limits.yaml): their
+            YAML path in the merged config -> where they were written.
         diagnostics: Everything found so far.
     """
 
     def __init__(self, path: Path) -> None:
         self.path = path
         self.doc = MarkedDocument(None, {})
+        self.origins: dict[YamlPath, Place] = {}
         self.diagnostics: list[Diagnostic] = []
 
+    def origin(self, at: YamlPath) -> Place | None:
+        """Where the entry at ``at`` (or its closest ancestor) came from, if not the config."""
+        for end in range(len(at), 0, -1):
+            prefix = tuple(at[:end])
+            if prefix in self.origins:
+                return self.origins[prefix]
+            if prefix in self.doc.marks:
+                return None
+        return None
+
     def error(self, at: YamlPath, message: str) -> None:
-        """Record an error at a YAML path of the config."""
+        """Record an error at a YAML path of the config (or the file the entry came from)."""
+        place = self.origin(at)
+        if place is not None:
+            self.diagnostics.append(
+                Diagnostic(str(place.file), place.line, place.column, format_path(at), message)
+            )
+            return
         mark = self.doc.mark(at)
         self.diagnostics.append(
             Diagnostic(str(self.path), mark.line, mark.column, format_path(at), message)

@@ -1,19 +1,28 @@
-"""``load_robot``: read a robot config, check it against its URDF, build a ``RobotModel``."""
+"""``load_robot``: read a robot (config file or MoveIt config package), check it, build it."""
 
 from __future__ import annotations
 
+import json
+import os
 import threading
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
 from taskc.robot import resources, semantics, sources
 from taskc.robot.collision import build_collision_model
+from taskc.robot.config import RobotConfig, RobotSources
 from taskc.robot.diagnostics import Reporter
-from taskc.robot.model import RobotModel
+from taskc.robot.files import expanded_urdf, find_files, mentions_packages, srdf_root
+from taskc.robot.joint_limits import JointLimitsContent, read_joint_limits
+from taskc.robot.merge import merge_sources
+from taskc.robot.model import RobotModel, RobotOrigin
+from taskc.robot.srdf import Place, SrdfContent, read_srdf_content
 
-_cache: dict[Path, RobotModel] = {}
+_cache: dict[tuple[Any, ...], RobotModel] = {}
 _lock = threading.Lock()
 
 
@@ -54,20 +63,47 @@ def resolve_config_path(name_or_path: str | Path) -> Path:
     return path.resolve()
 
 
-def load_robot(name_or_path: str | Path) -> RobotModel:
-    """Load a bundled robot (``"panda"``) or a robot config file; cached per resolved path.
+RobotRef = str | Path | RobotSources | Mapping[str, Any]
+"""A robot: a bundled name, a config file, or a mapping of sources (``moveit_config``, ...)."""
+
+
+def load_robot(
+    robot: RobotRef,
+    *,
+    base_dir: str | os.PathLike[str] = ".",
+    xacro_args: Mapping[str, str] | None = None,
+) -> RobotModel:
+    """Load a robot; cached per resolved source and xacro arguments.
+
+    Args:
+        robot: A bundled robot (``"panda"``), a config file, or a mapping of robot
+            sources as a task's ``robot:`` holds (``moveit_config``, ``urdf``,
+            ``srdf``, ``joint_limits``, ``package_dirs``, ``xacro_args``; robot
+            config keys such as ``tool_frames`` are accepted too).
+        base_dir: What relative paths in a mapping are relative to.
+        xacro_args: ``xacro:arg`` values that override the config's (``--xacro-arg``).
 
     Raises:
-        RobotConfigError: For any problem with the config, URDF or SRDF, with every
-            diagnostic found (file, line:col where known, and the fix).
+        RobotConfigError: For any problem with the config, URDF, SRDF, xacro or joint
+            limits, with every diagnostic found (file, line:col where known, the fix).
     """
-    path = resolve_config_path(name_or_path)
+    args = dict(xacro_args or {})
+    if isinstance(robot, RobotSources | Mapping):
+        data = robot.model_dump(exclude_defaults=True) if isinstance(robot, RobotSources) else robot
+        base = Path(base_dir).resolve()
+        key: tuple[Any, ...] = ("inline", str(base), json.dumps(data, sort_keys=True, default=str))
+        build = lambda: _build_inline(dict(data), base, args)  # noqa: E731
+    else:
+        path = resolve_config_path(robot if isinstance(robot, Path) else str(robot))
+        key = ("file", str(path))
+        build = lambda: _build_file(path, args)  # noqa: E731
+    key = (*key, tuple(sorted(args.items())))
     with _lock:
-        robot = _cache.get(path)
-        if robot is None:
-            robot = _build(path)
-            _cache[path] = robot
-        return robot
+        model = _cache.get(key)
+        if model is None:
+            model = build()
+            _cache[key] = model
+        return model
 
 
 def clear_cache() -> None:
@@ -76,41 +112,96 @@ def clear_cache() -> None:
         _cache.clear()
 
 
-def _build(path: Path) -> RobotModel:
-    """Read, check and build one robot; every problem found is raised at once."""
+def _build_file(path: Path, xacro_args: dict[str, str]) -> RobotModel:
     report = Reporter(path)
-    config = sources.parse_config(report)
-    urdf_path = sources.resolve_file(report, config.urdf, ("urdf",), "URDF")
-    srdf_path = sources.resolve_file(report, config.srdf, ("srdf",), "SRDF")
+    sources.parse_config(report)
+    return _build(report, dict(report.doc.data), path.parent, path, None, xacro_args)
+
+
+def _build_inline(data: dict[str, Any], base_dir: Path, xacro_args: dict[str, str]) -> RobotModel:
+    where = data.get("moveit_config") or data.get("urdf")
+    anchor = (base_dir / where).resolve() if isinstance(where, str) else base_dir
+    report = Reporter(anchor)
+    config = sources.validate_config(report, data)
+    absolute = _absolute_sources(config, base_dir, xacro_args)
+    return _build(report, data, base_dir, anchor, absolute, xacro_args)
+
+
+def _absolute_sources(
+    config: RobotConfig, base_dir: Path, xacro_args: dict[str, str]
+) -> dict[str, Any]:
+    """The sources of an inline robot with absolute paths (how solution files name it)."""
+    out: dict[str, Any] = {}
+    for key in ("moveit_config", "urdf", "srdf", "joint_limits"):
+        value = getattr(config, key)
+        if isinstance(value, str):
+            out[key] = str((base_dir / Path(value).expanduser()).resolve())
+        elif value is not None:
+            out[key] = value.model_dump()
+    if config.package_dirs:
+        out["package_dirs"] = [str((base_dir / p).resolve()) for p in config.package_dirs]
+    if config.xacro_args or xacro_args:
+        out["xacro_args"] = {**config.xacro_args, **xacro_args}
+    return out
+
+
+def _build(
+    report: Reporter,
+    raw: dict[str, Any],
+    base_dir: Path,
+    config_path: Path,
+    inline: dict[str, Any] | None,
+    xacro_args: dict[str, str],
+) -> RobotModel:
+    """Read, check and build one robot; every problem found is raised at once."""
+    given = sources.validate_config(report, raw)
+    files = find_files(report, given, base_dir, xacro_args)
     report.raise_if_any()
-    assert urdf_path is not None  # else reported above
+    assert files is not None  # else reported above
+    expand = bool(given.package_dirs or given.moveit_config) and mentions_packages(files.urdf)
+    urdf_path = expanded_urdf(report, files, expand)
     package_dirs = [str(resources.share_dir())]
     info = sources.load_urdf_info(report, urdf_path, package_dirs)
-    srdf = sources.load_srdf_info(report, srdf_path)
+    srdf = SrdfContent("")
+    if files.srdf is not None:
+        root, locate = srdf_root(report, files)
+        srdf = read_srdf_content(root, files.srdf, info, locate)
+        srdf.data = {k: v for k, v in srdf.data.items() if k in given.from_srdf}
+    limits = read_joint_limits(files.joint_limits) if files.joint_limits else JointLimitsContent()
+    for values in limits.data.values():  # mimic joints follow their primary's limits
+        for joint in [j for j in values if j in info.joints and info.joints[j].mimic]:
+            del values[joint]
+    for place, message in [*srdf.problems, *limits.problems]:
+        report.file_error(place.file, message, place.line, place.column)
+    report.raise_if_any()
+    config = sources.validate_config(report, merge_sources(report, raw, srdf, limits))
+    if files.joint_limits is not None:
+        report.origins.setdefault(("acceleration_limits",), Place(files.joint_limits, 0, 0))
     model = sources.build_model(report, urdf_path)
     joint_names = [model.names[j] for j in range(1, model.njoints) if model.joints[j].nq > 0]
     ctx = semantics.Context(
         report, config, model, info, joint_names, semantics.mimic_joints(model, info)
     )
-    passive = tuple(dict.fromkeys([*config.passive_joints, *srdf.passive_joints]))
+    passive = tuple(dict.fromkeys(config.passive_joints))
     semantics.check_passive(ctx, passive)
     tool_frames = semantics.add_tool_frames(ctx)
     groups = semantics.build_groups(ctx, passive)
     end_effectors = semantics.build_end_effectors(ctx)
     named_states = semantics.build_named_states(ctx, groups)
     velocity, acceleration = semantics.build_limits(ctx)
-    disabled = semantics.build_disabled_pairs(ctx, srdf.disabled_collisions)
+    srdf_pairs = tuple(tuple(p) for p in srdf.data.get("disabled_collisions", []))
+    disabled = semantics.build_disabled_pairs(ctx, srdf_pairs)
     report.raise_if_any()
     try:
         collision = build_collision_model(model, urdf_path, package_dirs, disabled)
     except (RuntimeError, ValueError) as exc:
         report.fail(urdf_path, f"cannot load the collision geometry: {exc}")
     return RobotModel(
-        name=config.name,
+        name=config.name or srdf.robot_name or info.name,
         description=config.description,
-        config_path=path,
+        config_path=config_path,
         urdf_path=urdf_path,
-        srdf_path=srdf_path,
+        srdf_path=files.srdf,
         package_dirs=package_dirs,
         model=model,
         collision_model=collision,
@@ -124,6 +215,16 @@ def _build(path: Path) -> RobotModel:
         end_effectors=end_effectors,
         named_states=named_states,
         disabled_collisions=disabled,
+        origin=RobotOrigin(
+            source_files=tuple([config_path, *files.read] if inline is None else files.read),
+            inline=inline,
+            xacro_args=dict(files.xacro_args),
+            virtual_joints=srdf.virtual_joints,
+            velocity_scaling=limits.velocity_scaling,
+            acceleration_scaling=limits.acceleration_scaling,
+            given_urdf=files.urdf,
+            joint_limits=files.joint_limits,
+        ),
     )
 
 

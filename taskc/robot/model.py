@@ -13,6 +13,7 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
+from taskc.robot.srdf import VirtualJoint
 from taskc.robot.urdf import UrdfInfo
 
 FloatArray = NDArray[np.float64]
@@ -111,6 +112,33 @@ class MimicJoint:
     offset: float
 
 
+@dataclass(frozen=True)
+class RobotOrigin:
+    """Where a robot came from, beyond its config file.
+
+    Attributes:
+        source_files: Every file read to build it (config, URDF and xacro includes,
+            SRDF, joint limits): a cache of its names is valid while these are unchanged.
+        inline: For a robot given as a mapping of sources (a task's ``robot:
+            {moveit_config: ...}``), that mapping with absolute paths; else None.
+        xacro_args: The ``xacro:arg`` values the URDF/SRDF were expanded with.
+        virtual_joints: The SRDF's virtual joints (all read as fixed: a fixed base).
+        velocity_scaling: joint_limits.yaml's ``default_velocity_scaling_factor``.
+        acceleration_scaling: joint_limits.yaml's ``default_acceleration_scaling_factor``.
+        given_urdf: The URDF as named (a ``.urdf.xacro`` before expansion).
+        joint_limits: The joint_limits.yaml used, if any.
+    """
+
+    source_files: tuple[Path, ...] = ()
+    inline: dict[str, object] | None = None
+    xacro_args: dict[str, str] = field(default_factory=dict)
+    virtual_joints: tuple[VirtualJoint, ...] = ()
+    velocity_scaling: float = 1.0
+    acceleration_scaling: float = 1.0
+    given_urdf: Path | None = None
+    joint_limits: Path | None = None
+
+
 class RobotModel:
     """A robot loaded from a config: Pinocchio model, collision geometry and semantics.
 
@@ -145,6 +173,7 @@ class RobotModel:
         end_effectors: End effectors by name.
         named_states: Named states by name (names are unique across groups).
         disabled_collisions: Link pairs never checked for self-collision.
+        origin: Where the robot came from (files read, xacro arguments, SRDF extras).
         geometry_links: For each collision geometry object, the link it belongs to.
         urdf_info: The URDF's link tree.
         data: The ``pinocchio.Data`` that ``fk``, ``link_poses`` and ``jacobian`` use.
@@ -171,6 +200,7 @@ class RobotModel:
         end_effectors: dict[str, EndEffector],
         named_states: dict[str, NamedState],
         disabled_collisions: frozenset[frozenset[str]],
+        origin: RobotOrigin | None = None,
     ) -> None:
         self.name = name
         self.description = description
@@ -197,6 +227,7 @@ class RobotModel:
         self.end_effectors = end_effectors
         self.named_states = named_states
         self.disabled_collisions = disabled_collisions
+        self.origin = origin if origin is not None else RobotOrigin()
         self.geometry_links: tuple[str, ...] = tuple(
             model.frames[g.parentFrame].name for g in collision_model.geometryObjects
         )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sysconfig
 from functools import cache
 from pathlib import Path
@@ -19,6 +20,18 @@ def share_dir() -> Path:
         if (candidate / "example-robot-data").is_dir():
             return candidate
     return Path(sysconfig.get_paths()["purelib"]) / "cmeel.prefix" / "share"
+
+
+def cache_dir() -> Path:
+    """Where taskc caches derived files: ``$TASKC_CACHE_DIR``, else ``$XDG_CACHE_HOME/taskc``.
+
+    The default without either variable is ``~/.cache/taskc``.
+    """
+    explicit = os.environ.get("TASKC_CACHE_DIR")
+    if explicit:
+        return Path(explicit)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "taskc"
 
 
 def package_dir(package: str) -> Path:

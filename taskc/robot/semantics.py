@@ -124,7 +124,7 @@ def _subgroup_joints(
     subgroups = groups[name].subgroups
     if subgroups is None:
         return joints_of.get(name, [])
-    out: list[str] = []
+    out: list[str] = [] if not stack else list(joints_of.get(name, []))
     for k, sub in enumerate(subgroups):
         at: YamlPath = ("groups", name, "subgroups", k)
         if sub not in groups:
@@ -149,23 +149,44 @@ def _moved_links(ctx: Context, joints: list[str]) -> tuple[str, ...]:
     )
 
 
+def _link_joints(ctx: Context, name: str, links: list[str]) -> list[str]:
+    """The active joints whose child links are listed (fixed ones add none; mimic: primary)."""
+    out = []
+    index = ctx.index
+    for k, link in enumerate(links):
+        if link not in ctx.info.links:
+            at: YamlPath = ("groups", name, "links", k)
+            ctx.report.error(at, unknown_name("link", link, ctx.info.links))
+            continue
+        joint = ctx.info.joint_of.get(link)
+        if joint in ctx.mimics:
+            joint = ctx.mimics[joint].primary
+        if joint in index:
+            out.append(joint)
+    return out
+
+
 def build_groups(ctx: Context, passive: tuple[str, ...]) -> dict[str, Group]:
-    """The planning groups: chains, joint lists and unions of subgroups."""
+    """The planning groups: a chain, joints, links' joints and subgroups, united."""
     joints_of: dict[str, list[str]] = {}
     chains: dict[str, tuple[str, str]] = {}
     for name, spec in ctx.config.groups.items():
+        joints: list[str] = []
         if spec.chain is not None:
             found = _chain_joints(ctx, name, spec.chain.base, spec.chain.tip)
             if found is not None:
-                joints_of[name] = found
+                joints += found
                 chains[name] = (spec.chain.base, spec.chain.tip)
-        elif spec.joints is not None:
-            joints_of[name] = _listed_joints(ctx, name, spec.joints)
-            if not joints_of[name] and not spec.joints:
+        if spec.joints is not None:
+            joints += _listed_joints(ctx, name, spec.joints)
+            if not spec.joints and spec.chain is None and not spec.links and not spec.subgroups:
                 ctx.report.error(("groups", name, "joints"), "the group has no joints")
+        if spec.links is not None:
+            joints += _link_joints(ctx, name, spec.links)
+        joints_of[name] = joints
     for name, spec in ctx.config.groups.items():
         if spec.subgroups is not None:
-            joints_of[name] = _subgroup_joints(ctx, name, joints_of, ())
+            joints_of[name] = joints_of[name] + _subgroup_joints(ctx, name, joints_of, ())
     index = ctx.index
     groups: dict[str, Group] = {}
     for name, joints in joints_of.items():

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from typing import Any
 
 import pinocchio as pin
 import yaml
@@ -13,7 +14,8 @@ from taskc.errors import closest, unknown_name
 from taskc.robot import resources
 from taskc.robot.config import PackageFile, RobotConfig
 from taskc.robot.diagnostics import Reporter
-from taskc.robot.urdf import SrdfInfo, UrdfInfo, read_srdf, read_urdf
+from taskc.robot.urdf import UrdfInfo, read_urdf
+from taskc.robot.xmlread import XmlProblem, parse_xml_file
 from taskc.robot.yamlmarks import YamlPath, load_marked_file
 
 
@@ -32,8 +34,13 @@ def parse_config(report: Reporter) -> RobotConfig:
     if not isinstance(report.doc.data, dict):
         report.error((), "a robot config must be a mapping (name, urdf, groups, ...)")
         report.raise_if_any()
+    return validate_config(report, report.doc.data)
+
+
+def validate_config(report: Reporter, data: dict[str, Any]) -> RobotConfig:
+    """Validate config data (a file's, or merged with an SRDF's); errors are raised, located."""
     try:
-        return RobotConfig.model_validate(report.doc.data)
+        return RobotConfig.model_validate(data)
     except ValidationError as exc:
         for err in exc.errors():
             loc = tuple(p for p in err["loc"] if not _is_union_tag(p))
@@ -49,9 +56,9 @@ def parse_config(report: Reporter) -> RobotConfig:
 
 
 def resolve_file(
-    report: Reporter, ref: str | PackageFile | None, at: YamlPath, kind: str
+    report: Reporter, ref: str | PackageFile | None, at: YamlPath, kind: str, base_dir: Path
 ) -> Path | None:
-    """The file a config names (relative to the config, or in a data package)."""
+    """The file a config names (relative to ``base_dir``, or in a data package)."""
     if ref is None:
         return None
     if isinstance(ref, PackageFile):
@@ -67,8 +74,8 @@ def resolve_file(
         where = f"in package '{ref.package}' ({root})"
         at = (*at, "path")
     else:
-        candidate = (report.path.parent / ref).resolve()
-        where = f"relative to {report.path.parent}"
+        candidate = (base_dir / Path(ref).expanduser()).resolve()
+        where = f"relative to {base_dir}"
     if not candidate.is_file():
         report.error(at, f"{kind} file not found: {candidate}; fix the path ({where})")
         return None
@@ -78,9 +85,12 @@ def resolve_file(
 def load_urdf_info(report: Reporter, urdf_path: Path, package_dirs: list[str]) -> UrdfInfo:
     """Read the URDF's structure and check that every mesh path resolves."""
     try:
+        parse_xml_file(urdf_path)  # refuse DTDs and entities before anything else reads it
         info = read_urdf(urdf_path)
     except (OSError, UnicodeDecodeError) as exc:
         report.fail(urdf_path, f"cannot read the URDF: {exc}")
+    except XmlProblem as exc:
+        report.fail(urdf_path, f"invalid URDF: {exc}", exc.line, exc.column)
     except ET.ParseError as exc:
         line, col = exc.position
         report.fail(urdf_path, f"invalid URDF XML: {exc}", line, col + 1)
@@ -90,19 +100,6 @@ def load_urdf_info(report: Reporter, urdf_path: Path, package_dirs: list[str]) -
             report.file_error(urdf_path, problem, mesh.line, mesh.column, f"link '{mesh.link}'")
     report.raise_if_any()
     return info
-
-
-def load_srdf_info(report: Reporter, srdf_path: Path | None) -> SrdfInfo:
-    """Read the SRDF's disabled pairs and passive joints (nothing when there is none)."""
-    if srdf_path is None:
-        return SrdfInfo((), ())
-    try:
-        return read_srdf(srdf_path)
-    except (OSError, UnicodeDecodeError) as exc:
-        report.fail(srdf_path, f"cannot read the SRDF: {exc}")
-    except ET.ParseError as exc:
-        line, col = exc.position
-        report.fail(srdf_path, f"invalid SRDF XML: {exc}", line, col + 1)
 
 
 def build_model(report: Reporter, urdf_path: Path) -> pin.Model:
@@ -149,4 +146,5 @@ def _flatten(annotation: object) -> list[object]:
 
 def _is_union_tag(part: object) -> bool:
     """Pydantic's union-member entries in an error location (not YAML keys)."""
-    return part in ("str", "PackageFile") or (isinstance(part, str) and part.startswith("tuple["))
+    tags = ("str", "PackageFile", "RobotSources")
+    return part in tags or (isinstance(part, str) and part.startswith("tuple["))

@@ -1,4 +1,4 @@
-"""Light reading of URDF and SRDF XML: the link tree, joints, mesh references, disabled pairs."""
+"""Light reading of URDF XML: the link tree, joints and mesh references."""
 
 from __future__ import annotations
 
@@ -47,6 +47,11 @@ class UrdfInfo:
             out.append(link)
         return out
 
+    @property
+    def root(self) -> str:
+        """The root link (the one without a parent)."""
+        return next((link for link in self.links if link not in self.parent_of), "")
+
     def descendants(self, link: str) -> list[str]:
         """Every link below ``link`` in the tree, in URDF order."""
         return [other for other in self.links if link in self.ancestors(other)]
@@ -91,23 +96,3 @@ def read_urdf(path: Path) -> UrdfInfo:
     parent_of = {j.child: j.parent for j in joints.values()}
     joint_of = {j.child: j.name for j in joints.values()}
     return UrdfInfo(root.get("name", ""), links, joints, tuple(meshes), parent_of, joint_of)
-
-
-@dataclass(frozen=True)
-class SrdfInfo:
-    """What taskc takes from an SRDF: disabled collision pairs and passive joints."""
-
-    disabled_collisions: tuple[tuple[str, str], ...]
-    passive_joints: tuple[str, ...]
-
-
-def read_srdf(path: Path) -> SrdfInfo:
-    """Parse the SRDF at ``path``.
-
-    Raises:
-        ET.ParseError: When the file is not well-formed XML.
-    """
-    root = ET.fromstring(path.read_text(encoding="utf-8"))
-    pairs = tuple((e.get("link1", ""), e.get("link2", "")) for e in root.iter("disable_collisions"))
-    passive = tuple(e.get("name", "") for e in root.iter("passive_joint"))
-    return SrdfInfo(pairs, passive)

@@ -12,6 +12,7 @@ from pydantic import Field, PlainValidator, Tag, ValidationError, field_validato
 from pydantic.json_schema import SkipJsonSchema
 from pydantic_core import PydanticCustomError
 
+from taskc.robot.config import RobotSources
 from taskc.spec import registry
 from taskc.spec.fields import (
     Bool,
@@ -96,8 +97,10 @@ class TaskSpec(SpecModel):
     """
 
     task: Name = Field(description="The task's name.")
-    robot: Name = Field(
-        description="A bundled robot config (panda, ur5, baxter) or a path to a robot YAML."
+    robot: Name | RobotSources = Field(
+        description="A bundled robot config (panda, ur5, baxter), a path to a robot YAML, or "
+        "{moveit_config: FOLDER, package_dirs: [...]} / {urdf, srdf, joint_limits} "
+        "(paths relative to this file)."
     )
     scene: SceneSpec = Field(
         default_factory=SceneSpec,

@@ -162,11 +162,11 @@ colour: red
     )
     assert errors(path) == [
         f"{path}:4:9: error: groups.arm.chian: unknown key; did you mean 'chain'?",
-        f"{path}:5:3: error: groups.hand: a group needs exactly one of 'chain', 'joints' or "
-        "'subgroups'",
+        f"{path}:5:3: error: groups.hand: a group needs 'chain', 'joints', 'links' or 'subgroups'",
         f"{path}:7:3: error: end_effectors.eef: missing required key 'parent_link'",
         f"{path}:7:21: error: end_effectors.eef.parent: unknown key; did you mean 'parent_link'?",
-        f"{path}:8:1: error: colour: unknown key; valid keys: name, description, urdf, srdf, "
+        f"{path}:8:1: error: colour: unknown key; valid keys: name, description, moveit_config, "
+        "urdf, srdf, from_srdf, joint_limits, package_dirs, xacro_args, "
         "groups, end_effectors, named_states, tool_frames, acceleration_limits, "
         "default_acceleration_limit, velocity_limits, passive_joints, disabled_collisions",
     ]
