@@ -1,12 +1,14 @@
-# Franka Emika Panda with its hand; names follow panda_moveit_config.
+# Franka Emika Panda with its hand. The SRDF of example-robot-data gives the groups
+# 'arm' (the 7 arm joints), 'hand' (panda_finger_joint1; panda_finger_joint2 mimics it)
+# and 'arm_and_hand', the state 'default' and the disabled collision pairs. This file
+# adds what it lacks, under panda_moveit_config's names.
 name: panda
 description: Franka Emika Panda, 7-DoF arm with a parallel-jaw hand (example-robot-data)
 urdf: {package: example-robot-data, path: robots/panda_description/urdf/panda.urdf}
 srdf: {package: example-robot-data, path: robots/panda_description/srdf/panda.srdf}
 groups:
+  # The SRDF's 'arm' as a chain: its tip panda_link8 is the default IK frame.
   panda_arm: {chain: {base: panda_link0, tip: panda_link8}}
-  hand: {joints: [panda_finger_joint1]}   # panda_finger_joint2 mimics it
-  panda_arm_hand: {subgroups: [panda_arm, hand]}
 end_effectors:
   hand: {group: hand, parent_link: panda_link8, parent_group: panda_arm}
 named_states:

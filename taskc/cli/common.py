@@ -36,3 +36,21 @@ def guarded(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(error.exit_code) from None
 
     return wrapper
+
+
+def xacro_arguments(values: list[str] | None) -> dict[str, str]:
+    """``--xacro-arg NAME=VALUE`` options as a mapping.
+
+    Raises:
+        typer.BadParameter: A value without ``=`` or without a name.
+    """
+    out: dict[str, str] = {}
+    for value in values or []:
+        name, sep, rest = value.partition("=")
+        if not sep or not name.strip():
+            raise typer.BadParameter(
+                f"'{value}' is not NAME=VALUE (e.g. --xacro-arg arm_id=fr3)",
+                param_hint="--xacro-arg",
+            )
+        out[name.strip()] = rest
+    return out

@@ -68,6 +68,14 @@ def _import(path: str) -> Any:
     return getattr(importlib.import_module(module), name)
 
 
+def _sets(model: Any, key: str) -> bool:
+    """Whether a spec model (or one nested in it) was given ``key`` in the file."""
+    given = getattr(model, "model_fields_set", None)
+    if given is None:
+        return False
+    return key in given or any(_sets(getattr(model, name), key) for name in given)
+
+
 def _kind(data: dict[str, Any]) -> str:
     return next(k for k in PLANNER_KINDS if k in data)
 
@@ -98,7 +106,8 @@ class Builder:
 
         if name in self.solvers:
             return self.solvers[name]
-        data = convert.plain(self.loaded.spec.planners[name])
+        spec = self.loaded.spec.planners[name]
+        data = self.robot_defaults(spec, convert.plain(spec))
         kind = _kind(data)
         if kind == "multi":
             for part in data["multi"]:
@@ -113,8 +122,22 @@ class Builder:
 
         if isinstance(ref, str):
             return self.named_solver(ref, ())
-        data = convert.plain(ref)
+        data = self.robot_defaults(ref, convert.plain(ref))
         return make_solver(_kind(data), data, self.solvers)
+
+    def robot_defaults(self, spec: Any, data: dict[str, Any]) -> dict[str, Any]:
+        """``data`` with the robot's default scaling factors where the planner sets none.
+
+        MoveIt takes them from joint_limits.yaml (``default_velocity_scaling_factor``...).
+        """
+        origin = self.robot.origin
+        for key, value in (
+            ("max_velocity_scaling_factor", origin.velocity_scaling),
+            ("max_acceleration_scaling_factor", origin.acceleration_scaling),
+        ):
+            if value != 1.0 and "multi" not in data and not _sets(spec, key):
+                data[key] = value
+        return data
 
     # -- values ---------------------------------------------------------------------
     def resolve(self, node: Node, value: Any) -> Any:

@@ -159,6 +159,20 @@ class RobotConfig(RobotSources, _Named):
     velocity_limits: dict[str, float] = Field(
         default_factory=dict, description="Per joint overrides of the URDF's velocity limits."
     )
+    default_velocity_scaling_factor: float = Field(
+        default=1.0,
+        gt=0,
+        le=1,
+        description="The planners' max_velocity_scaling_factor where a task sets none "
+        "(default: joint_limits.yaml's, else 1).",
+    )
+    default_acceleration_scaling_factor: float = Field(
+        default=1.0,
+        gt=0,
+        le=1,
+        description="The planners' max_acceleration_scaling_factor where a task sets none "
+        "(default: joint_limits.yaml's, else 1).",
+    )
     passive_joints: list[str] = Field(
         default_factory=list,
         description="Joints kept in the state but never planned (no group may hold them).",

@@ -16,11 +16,18 @@ from taskc.robot import resources, semantics, sources
 from taskc.robot.collision import build_collision_model
 from taskc.robot.config import RobotConfig, RobotSources
 from taskc.robot.diagnostics import Reporter
-from taskc.robot.files import expanded_urdf, find_files, mentions_packages, srdf_root
+from taskc.robot.files import (
+    RobotFiles,
+    expanded_urdf,
+    find_files,
+    mentions_packages,
+    srdf_root,
+)
 from taskc.robot.joint_limits import JointLimitsContent, read_joint_limits
 from taskc.robot.merge import merge_sources
 from taskc.robot.model import RobotModel, RobotOrigin
 from taskc.robot.srdf import Place, SrdfContent, read_srdf_content
+from taskc.robot.urdf import UrdfInfo
 
 _cache: dict[tuple[Any, ...], RobotModel] = {}
 _lock = threading.Lock()
@@ -154,29 +161,8 @@ def _build(
     xacro_args: dict[str, str],
 ) -> RobotModel:
     """Read, check and build one robot; every problem found is raised at once."""
-    given = sources.validate_config(report, raw)
-    files = find_files(report, given, base_dir, xacro_args)
-    report.raise_if_any()
-    assert files is not None  # else reported above
-    expand = bool(given.package_dirs or given.moveit_config) and mentions_packages(files.urdf)
-    urdf_path = expanded_urdf(report, files, expand)
+    config, files, info, srdf, urdf_path = _gather(report, raw, base_dir, xacro_args)
     package_dirs = [str(resources.share_dir())]
-    info = sources.load_urdf_info(report, urdf_path, package_dirs)
-    srdf = SrdfContent("")
-    if files.srdf is not None:
-        root, locate = srdf_root(report, files)
-        srdf = read_srdf_content(root, files.srdf, info, locate)
-        srdf.data = {k: v for k, v in srdf.data.items() if k in given.from_srdf}
-    limits = read_joint_limits(files.joint_limits) if files.joint_limits else JointLimitsContent()
-    for values in limits.data.values():  # mimic joints follow their primary's limits
-        for joint in [j for j in values if j in info.joints and info.joints[j].mimic]:
-            del values[joint]
-    for place, message in [*srdf.problems, *limits.problems]:
-        report.file_error(place.file, message, place.line, place.column)
-    report.raise_if_any()
-    config = sources.validate_config(report, merge_sources(report, raw, srdf, limits))
-    if files.joint_limits is not None:
-        report.origins.setdefault(("acceleration_limits",), Place(files.joint_limits, 0, 0))
     model = sources.build_model(report, urdf_path)
     joint_names = [model.names[j] for j in range(1, model.njoints) if model.joints[j].nq > 0]
     ctx = semantics.Context(
@@ -220,12 +206,63 @@ def _build(
             inline=inline,
             xacro_args=dict(files.xacro_args),
             virtual_joints=srdf.virtual_joints,
-            velocity_scaling=limits.velocity_scaling,
-            acceleration_scaling=limits.acceleration_scaling,
+            velocity_scaling=config.default_velocity_scaling_factor,
+            acceleration_scaling=config.default_acceleration_scaling_factor,
             given_urdf=files.urdf,
             joint_limits=files.joint_limits,
         ),
     )
+
+
+def merged_config(
+    robot: Mapping[str, Any], base_dir: Path, xacro_args: Mapping[str, str] | None = None
+) -> tuple[RobotConfig, SrdfContent]:
+    """A robot's config with its SRDF's and joint limits' entries merged in, and the SRDF's.
+
+    Raises:
+        RobotConfigError: As ``load_robot`` (only the checks before building the model).
+    """
+    data = dict(robot)
+    where = data.get("moveit_config") or data.get("urdf")
+    report = Reporter((base_dir / where).resolve() if isinstance(where, str) else base_dir)
+    config, _, _, srdf, _ = _gather(report, data, base_dir, dict(xacro_args or {}))
+    report.raise_if_any()
+    return config, srdf
+
+
+def _gather(
+    report: Reporter, raw: dict[str, Any], base_dir: Path, xacro_args: dict[str, str]
+) -> tuple[RobotConfig, RobotFiles, UrdfInfo, SrdfContent, Path]:
+    """Find, expand and read every file of a robot; the merged config (problems raised)."""
+    given = sources.validate_config(report, raw)
+    files = find_files(report, given, base_dir, xacro_args)
+    report.raise_if_any()
+    assert files is not None  # else reported above
+    expand = bool(given.package_dirs or given.moveit_config) and mentions_packages(files.urdf)
+    urdf_path = expanded_urdf(report, files, expand)
+    info = sources.load_urdf_info(report, urdf_path, [str(resources.share_dir())])
+    srdf = SrdfContent("")
+    if files.srdf is not None:
+        root, locate = srdf_root(report, files)
+        srdf = read_srdf_content(root, files.srdf, info, locate)
+        srdf.data = {k: v for k, v in srdf.data.items() if k in given.from_srdf}
+    limits = read_joint_limits(files.joint_limits) if files.joint_limits else JointLimitsContent()
+    for values in limits.data.values():  # mimic joints follow their primary's limits
+        for joint in [j for j in values if j in info.joints and info.joints[j].mimic]:
+            del values[joint]
+    for place, message in [*srdf.problems, *limits.problems]:
+        report.file_error(place.file, message, place.line, place.column)
+    report.raise_if_any()
+    merged = merge_sources(report, raw, srdf, limits)
+    if files.joint_limits is not None:
+        report.origins.setdefault(("acceleration_limits",), Place(files.joint_limits, 0, 0))
+        for key, value in (
+            ("default_velocity_scaling_factor", limits.velocity_scaling),
+            ("default_acceleration_scaling_factor", limits.acceleration_scaling),
+        ):
+            merged.setdefault(key, value)
+    config = sources.validate_config(report, merged)
+    return config, files, info, srdf, urdf_path
 
 
 def read_description(name: str) -> str:

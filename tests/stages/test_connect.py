@@ -164,7 +164,7 @@ def test_overlapping_groups_are_not_merged() -> None:
     start, end = ready(), arm_and_hand_goal()
     connect = Connect(
         "connect",
-        planners={"panda_arm_hand": JointInterpolationSolver(), ARM: JointInterpolationSolver()},
+        planners={"arm_and_hand": JointInterpolationSolver(), ARM: JointInterpolationSolver()},
     )
     task = make_task(start, connect, end=end)
     assert task.plan(), task.explain_failure()
