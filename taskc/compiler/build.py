@@ -137,6 +137,9 @@ class Builder:
         ):
             if value != 1.0 and "multi" not in data and not _sets(spec, key):
                 data[key] = value
+                for nested in data.values():  # {cartesian: {...}} holds its own copy
+                    if isinstance(nested, dict) and key in nested:
+                        nested[key] = value
         return data
 
     # -- values ---------------------------------------------------------------------

@@ -101,7 +101,7 @@ def _located(exc: Exception, file: Path) -> XacroError:
     message = " ".join(str(exc).split()) or type(exc).__name__
     if type(exc).__name__ == "PackageNotFoundError":
         message = f"{message}; add the folder holding it to package_dirs"
-    line = 0
+    line = column = 0
     name = re.search(r"['\"]([^'\"]+)['\"]", message)
     if name is not None:
         try:
@@ -111,4 +111,5 @@ def _located(exc: Exception, file: Path) -> XacroError:
         at = text.find(name.group(1))
         if at >= 0:
             line = text.count("\n", 0, at) + 1
-    return XacroError(f"xacro: {message}", file, line)
+            column = at - (text.rfind("\n", 0, at) + 1) + 1
+    return XacroError(f"xacro: {message}", file, line, column)
