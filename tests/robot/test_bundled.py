@@ -108,3 +108,22 @@ def test_light_submodules_do_not_import_pinocchio() -> None:
 
     code = "import sys, taskc.robot.trajectory; assert 'pinocchio' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_panda_config_takes_the_srdf_groups_and_states(panda: RobotModel) -> None:
+    import xml.etree.ElementTree as ET
+
+    import yaml
+
+    assert panda.srdf_path is not None
+    srdf = ET.parse(panda.srdf_path).getroot()
+    srdf_groups = {g.get("name") for g in srdf.findall("group")}
+    srdf_states = {s.get("name") for s in srdf.iter("group_state")}
+    config = yaml.safe_load(panda.config_path.read_text(encoding="utf-8"))
+    assert not srdf_groups & set(config["groups"])
+    assert not srdf_states & {s for states in config["named_states"].values() for s in states}
+    assert {"arm", "hand", "arm_and_hand"} == srdf_groups <= set(panda.groups)
+    assert panda.groups["hand"].joint_names == ("panda_finger_joint1",)
+    assert panda.groups["arm"].joint_names == panda.groups["panda_arm"].joint_names
+    default = panda.named_states["default"]
+    assert (default.group, default.values["panda_finger_joint1"]) == ("arm_and_hand", 0.001)
