@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from taskc.cli.common import XacroArgs, xacro_arguments
 from taskc.errors import ConfigError, Diagnostic, TaskcError
 
 
@@ -27,6 +28,7 @@ def check(
         int | None,
         typer.Option("--solution", "-s", help="Check only this solution (0 = the best).", min=0),
     ] = None,
+    xacro_arg: XacroArgs = None,
 ) -> None:
     """Replay solutions against the robot and scene they name: joins, limits, collisions.
 
@@ -34,9 +36,11 @@ def check(
     every checked solution is valid, 1 when one is not or the file is invalid.
     """
     from taskc.check import check_solution_file
+    from taskc.robot.xacro import command_line_xacro_args
 
     try:
-        report = check_solution_file(file, solution)
+        with command_line_xacro_args(xacro_arguments(xacro_arg)):
+            report = check_solution_file(file, solution)
     except ConfigError as error:
         for d in error.diagnostics:
             print(_location(d), file=sys.stderr)

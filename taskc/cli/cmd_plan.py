@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
+from taskc.cli.common import XacroArgs, xacro_arguments
+
 if TYPE_CHECKING:
     from taskc.compiler.build import CompiledTask
     from taskc.core.task import Task
@@ -266,6 +268,7 @@ def plan(
     view: Annotated[
         bool, typer.Option("--view", help="Open the rerun viewer on plan.rrd when done.")
     ] = False,
+    xacro_arg: XacroArgs = None,
 ) -> None:
     """Plan a task and write solution.json (and the plan.rrd recording).
 
@@ -275,8 +278,11 @@ def plan(
     when no solution was found (the failing stage is explained), 1 for invalid
     input, 130 when interrupted.
     """
+    from taskc.robot.xacro import command_line_xacro_args
+
     try:
-        _run(file, max_solutions, timeout, seed, out, record=not no_record, view=view)
+        with command_line_xacro_args(xacro_arguments(xacro_arg)):
+            _run(file, max_solutions, timeout, seed, out, record=not no_record, view=view)
     except KeyboardInterrupt:
         _err("interrupted")
         raise typer.Exit(EXIT_INTERRUPTED) from None

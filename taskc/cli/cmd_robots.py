@@ -7,16 +7,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import guarded, xacro_arguments
-
-XacroArgs = Annotated[
-    list[str] | None,
-    typer.Option(
-        "--xacro-arg",
-        metavar="NAME=VALUE",
-        help="A value for the robot's xacro:arg NAME (repeat for more).",
-    ),
-]
+from taskc.cli.common import XacroArgs, guarded, xacro_arguments
 
 
 @guarded

@@ -9,6 +9,8 @@ from typing import Annotated
 
 import typer
 
+from taskc.cli.common import XacroArgs, xacro_arguments
+
 
 def validate(
     files: Annotated[list[Path], typer.Argument(help="Task files to check.", show_default=False)],
@@ -18,6 +20,7 @@ def validate(
             "--json", help="Print a JSON list of {file, line, column, path, message, severity}."
         ),
     ] = False,
+    xacro_arg: XacroArgs = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
@@ -25,10 +28,12 @@ def validate(
     when every file is valid, 1 otherwise.
     """
     from taskc.compiler.validation import validate_task_file
+    from taskc.robot.xacro import command_line_xacro_args
 
     diagnostics = []
-    for file in files:
-        diagnostics.extend(validate_task_file(file))
+    with command_line_xacro_args(xacro_arguments(xacro_arg)):
+        for file in files:
+            diagnostics.extend(validate_task_file(file))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
         print(json.dumps([d.to_dict() for d in diagnostics], indent=2))

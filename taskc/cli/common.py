@@ -5,11 +5,21 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable
 from functools import wraps
-from typing import ParamSpec, TypeVar
+from typing import Annotated, ParamSpec, TypeVar
 
 import typer
 
 from taskc.errors import ConfigError, TaskcError
+
+XacroArgs = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--xacro-arg",
+        metavar="NAME=VALUE",
+        help="A value for the robot's xacro:arg NAME (repeat for more).",
+    ),
+]
+"""The ``--xacro-arg`` option of the commands that load robots."""
 
 P = ParamSpec("P")
 R = TypeVar("R")

@@ -15,6 +15,7 @@ from typing import Any
 from taskc.compiler.robot_names import RobotNames, robot_names
 from taskc.compiler.tree import Broken, Node, expand
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
+from taskc.robot.config import RobotSources
 from taskc.spec.geometry import Direction, IkFrameSpec, JointState, Pose
 from taskc.spec.properties import PropertiesSpec
 from taskc.spec.scene import SceneSpec
@@ -364,8 +365,10 @@ def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     except RobotConfigError as error:
         out = []
         for d in error.diagnostics:
-            if d.line == 0:
-                out.append(task.diagnostic(("robot",), d.message))
+            about_mapping = isinstance(task.spec.robot, RobotSources) and bool(d.path)
+            if d.line == 0 and (not d.file or about_mapping):
+                at = ("robot", *d.path.split(".")) if d.path else ("robot",)
+                out.append(task.diagnostic(at, d.message))
             else:
                 out.append(d)
         return out

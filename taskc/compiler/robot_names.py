@@ -194,7 +194,9 @@ def robot_names(
     Raises:
         RobotConfigError: The robot does not exist or its config is invalid.
     """
-    args = dict(xacro_args or {})
+    from taskc.robot.xacro import given_xacro_args
+
+    args = {**given_xacro_args(), **dict(xacro_args or {})}
     base = Path(base_dir).resolve()
     source = robot_source(robot, base)
     key = _key(source, base, args)

@@ -96,6 +96,7 @@ def read_joint_limits(path: Path) -> JointLimitsContent:
         problem(("joint_limits",), "joint_limits must map joint names to their limits")
         return out
     _joints(doc, joints, out, place, problem)
+    out.places[("acceleration_limits",)] = place(("joint_limits",))
     return out
 
 

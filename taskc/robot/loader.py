@@ -28,6 +28,7 @@ from taskc.robot.merge import merge_sources
 from taskc.robot.model import RobotModel, RobotOrigin
 from taskc.robot.srdf import Place, SrdfContent, read_srdf_content
 from taskc.robot.urdf import UrdfInfo
+from taskc.robot.xacro import given_xacro_args
 
 _cache: dict[tuple[Any, ...], RobotModel] = {}
 _lock = threading.Lock()
@@ -88,13 +89,14 @@ def load_robot(
             ``srdf``, ``joint_limits``, ``package_dirs``, ``xacro_args``; robot
             config keys such as ``tool_frames`` are accepted too).
         base_dir: What relative paths in a mapping are relative to.
-        xacro_args: ``xacro:arg`` values that override the config's (``--xacro-arg``).
+        xacro_args: ``xacro:arg`` values that override the config's and those of the
+            command line (``--xacro-arg``, see ``command_line_xacro_args``).
 
     Raises:
         RobotConfigError: For any problem with the config, URDF, SRDF, xacro or joint
             limits, with every diagnostic found (file, line:col where known, the fix).
     """
-    args = dict(xacro_args or {})
+    args = {**given_xacro_args(), **dict(xacro_args or {})}
     if isinstance(robot, RobotSources | Mapping):
         data = robot.model_dump(exclude_defaults=True) if isinstance(robot, RobotSources) else robot
         base = Path(base_dir).resolve()
@@ -255,7 +257,8 @@ def _gather(
     report.raise_if_any()
     merged = merge_sources(report, raw, srdf, limits)
     if files.joint_limits is not None:
-        report.origins.setdefault(("acceleration_limits",), Place(files.joint_limits, 0, 0))
+        where = limits.places.get(("acceleration_limits",), Place(files.joint_limits, 1, 1))
+        report.origins.setdefault(("acceleration_limits",), where)
         for key, value in (
             ("default_velocity_scaling_factor", limits.velocity_scaling),
             ("default_acceleration_scaling_factor", limits.acceleration_scaling),

@@ -10,13 +10,31 @@ from __future__ import annotations
 
 import re
 import threading
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass
 from pathlib import Path
 
 from taskc.robot.xmlread import XmlProblem, parse_xml
 
 _lock = threading.Lock()
+_command_line: ContextVar[dict[str, str] | None] = ContextVar("taskc_xacro_args", default=None)
+
+
+@contextmanager
+def command_line_xacro_args(args: Mapping[str, str]) -> Iterator[None]:
+    """Within this block, robots load with ``args`` (``--xacro-arg``) over their own."""
+    token = _command_line.set(dict(args))
+    try:
+        yield
+    finally:
+        _command_line.reset(token)
+
+
+def given_xacro_args() -> dict[str, str]:
+    """The ``--xacro-arg`` values of the running command (see ``command_line_xacro_args``)."""
+    return dict(_command_line.get() or {})
 
 
 class XacroError(Exception):
@@ -102,14 +120,16 @@ def _located(exc: Exception, file: Path) -> XacroError:
     if type(exc).__name__ == "PackageNotFoundError":
         message = f"{message}; add the folder holding it to package_dirs"
     line = column = 0
-    name = re.search(r"['\"]([^'\"]+)['\"]", message)
-    if name is not None:
-        try:
-            text = file.read_text(encoding="utf-8")
-        except OSError:
-            text = ""
-        at = text.find(name.group(1))
+    try:
+        text = file.read_text(encoding="utf-8")
+    except OSError:
+        text = ""
+    quoted = re.findall(r"['\"]([^'\"]+)['\"]", message)
+    expression = re.search(r"expression '([^']+)'", message)
+    for name in [expression.group(1)] if expression else quoted:
+        at = text.find(name)
         if at >= 0:
             line = text.count("\n", 0, at) + 1
             column = at - (text.rfind("\n", 0, at) + 1) + 1
+            break
     return XacroError(f"xacro: {message}", file, line, column)

@@ -168,7 +168,8 @@ colour: red
         f"{path}:8:1: error: colour: unknown key; valid keys: name, description, moveit_config, "
         "urdf, srdf, from_srdf, joint_limits, package_dirs, xacro_args, "
         "groups, end_effectors, named_states, tool_frames, acceleration_limits, "
-        "default_acceleration_limit, velocity_limits, passive_joints, disabled_collisions",
+        "default_acceleration_limit, velocity_limits, default_velocity_scaling_factor, "
+        "default_acceleration_scaling_factor, passive_joints, disabled_collisions",
     ]
 
 

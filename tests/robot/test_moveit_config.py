@@ -316,3 +316,26 @@ def test_bad_xacro_arg_is_refused() -> None:
     result = CliRunner().invoke(app, ["robots", str(PACKAGE), "--xacro-arg", "upper_arm_length"])
     assert result.exit_code == 2
     assert "'upper_arm_length' is not NAME=VALUE" in result.output
+
+
+def test_xacro_arg_on_the_command_line(tmp_path: Path) -> None:
+    runner = CliRunner()
+    result = runner.invoke(app, ["validate", str(TASK), "--xacro-arg", "upper_arm_length=abc"])
+    assert result.exit_code == 1
+    xacro = DATA / "description" / "urdf" / "mini_arm.urdf.xacro"
+    assert result.output.splitlines()[0] == (
+        f"{xacro}:68:67: error: xacro: unsupported operand type(s) for /: 'str' and 'int' "
+        "when evaluating expression 'upper_arm / 2'"
+    )
+    task = tmp_path / "task.yaml"
+    text = TASK.read_text(encoding="utf-8").replace("../../data/moveit", str(DATA))
+    task.write_text(text.split("  - connect: move to pick")[0], encoding="utf-8")
+    out = tmp_path / "out"
+    args = ["plan", str(task), "--no-record", "-o", str(out), "--xacro-arg", "upper_arm_length=0.3"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    document = read_solution_file(out / "solution.json")
+    assert document.robot.sources is not None
+    assert document.robot.sources["xacro_args"] == {"upper_arm_length": "0.3"}
+    result = runner.invoke(app, ["check", str(out / "solution.json")])
+    assert result.exit_code == 0, result.output
