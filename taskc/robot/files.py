@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from taskc.robot import packages, resources
-from taskc.robot.config import PackageFile, RobotSources
+from taskc.robot.config import RobotSources
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.sources import resolve_file
 from taskc.robot.xacro import XacroError, expand_xacro, xacro_arg_defaults
@@ -181,8 +181,3 @@ def mentions_packages(path: Path) -> bool:
         return "package://" in path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         return False
-
-
-def is_package_file(ref: object) -> bool:
-    """Whether a config's file reference names an installed data package."""
-    return isinstance(ref, PackageFile)

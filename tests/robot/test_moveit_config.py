@@ -339,3 +339,31 @@ def test_xacro_arg_on_the_command_line(tmp_path: Path) -> None:
     assert document.robot.sources["xacro_args"] == {"upper_arm_length": "0.3"}
     result = runner.invoke(app, ["check", str(out / "solution.json")])
     assert result.exit_code == 0, result.output
+
+
+def test_validate_caches_names_of_every_package_file(tmp_path: Path) -> None:
+    import os
+    import subprocess
+    import sys
+
+    ws = broken_package(tmp_path)
+    task = ws / "task.yaml"
+    text = TASK.read_text(encoding="utf-8").replace("../../data/moveit", ".")
+    task.write_text(text, encoding="utf-8")
+    env = {**os.environ, "TASKC_CACHE_DIR": str(tmp_path / "cache")}
+    code = (
+        "import sys\n"
+        "from taskc.compiler.validation import validate_task_file\n"
+        f"print([str(d) for d in validate_task_file({str(task)!r})])\n"
+        "print('pinocchio' in sys.modules)\n"
+    )
+    run = [sys.executable, "-c", code]
+    subprocess.run(run, env=env, check=True, capture_output=True)  # fills the cache
+    out = subprocess.run(run, env=env, check=True, capture_output=True, text=True)
+    assert out.stdout.splitlines() == ["[]", "False"]
+    # an edit of an included xacro file is seen: the cache is rebuilt
+    gripper = ws / "description" / "urdf" / "mini_gripper.xacro"
+    replace(gripper, '<link name="tcp"/>', '<link name="tool"/>')
+    replace(gripper, '<child link="tcp"/>', '<child link="tool"/>')
+    out = subprocess.run(run, env=env, check=True, capture_output=True, text=True)
+    assert out.stdout.splitlines() == ["[]", "True"]
