@@ -77,10 +77,16 @@ def robot_source(
 ) -> Path | RobotSources:
     """What ``load_robot`` takes for a task's ``robot:``: a config file, or the sources mapping.
 
+    A path to a folder means that folder as a MoveIt config package.
+
     Raises:
         RobotConfigError: No such bundled robot or file (with the closest bundled name).
     """
-    return robot if isinstance(robot, RobotSources) else config_path(robot, base_dir)
+    if isinstance(robot, RobotSources):
+        return robot
+    if "/" in robot and (Path(base_dir) / Path(robot).expanduser()).is_dir():
+        return RobotSources(moveit_config=robot)
+    return config_path(robot, base_dir)
 
 
 def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Path:

@@ -98,9 +98,9 @@ class TaskSpec(SpecModel):
 
     task: Name = Field(description="The task's name.")
     robot: Name | RobotSources = Field(
-        description="A bundled robot config (panda, ur5, baxter), a path to a robot YAML, or "
-        "{moveit_config: FOLDER, package_dirs: [...]} / {urdf, srdf, joint_limits} "
-        "(paths relative to this file)."
+        description="A bundled robot config (panda, ur5, baxter), a path to a robot YAML or "
+        "to a MoveIt config package folder, or {moveit_config: FOLDER, package_dirs: [...]} "
+        "/ {urdf, srdf, joint_limits, ...} (paths relative to this file)."
     )
     scene: SceneSpec = Field(
         default_factory=SceneSpec,

@@ -367,3 +367,11 @@ def test_validate_caches_names_of_every_package_file(tmp_path: Path) -> None:
     replace(gripper, '<child link="tcp"/>', '<child link="tool"/>')
     out = subprocess.run(run, env=env, check=True, capture_output=True, text=True)
     assert out.stdout.splitlines() == ["[]", "True"]
+
+
+def test_a_folder_path_is_a_moveit_config_package(tmp_path: Path) -> None:
+    from taskc.compiler.robot_names import robot_names
+
+    names = robot_names(str(PACKAGE.relative_to(DATA.parent)), DATA.parent)
+    assert set(names.groups) == {"arm", "wrist", "gripper", "arm_gripper"}
+    assert names.named_states["open"] == {"group": "gripper", "values": {"finger_joint": 0.035}}
