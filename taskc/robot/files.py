@@ -135,21 +135,33 @@ def srdf_root(report: Reporter, files: RobotFiles) -> tuple[XmlElement, dict[int
 
 
 def _line_map(path: Path, root: XmlElement) -> dict[int, int]:
-    """Expanded line -> the line of the source that names the same element (best effort)."""
+    """``id`` of each expanded element -> the source line that writes it (best effort).
+
+    Elements are matched in document order by tag and name (``link1`` for pairs).
+    """
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except OSError:
         return {}
     out: dict[int, int] = {}
+    cursor = 0
+
+    def find(tag: str, needle: str, start: int) -> int | None:
+        for number in range(start, len(lines)):
+            if f"<{tag}" in lines[number] and needle in lines[number]:
+                return number
+        return None
 
     def walk(element: XmlElement) -> None:
+        nonlocal cursor
         name = element.get("name") or element.get("link1")
         if name:
             needle = f'"{name}"'
-            for number, text in enumerate(lines, start=1):
-                if f"<{element.tag}" in text and needle in text:
-                    out[element.line] = number
-                    break
+            found = find(element.tag, needle, cursor)
+            found = find(element.tag, needle, 0) if found is None else found
+            if found is not None:
+                out[id(element)] = found + 1
+                cursor = found + 1
         for child in element.children:
             walk(child)
 

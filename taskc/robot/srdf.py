@@ -71,7 +71,7 @@ class _Reader:
 
     def place(self, element: XmlElement) -> Place:
         if self.locate is not None:
-            return Place(self.path, self.locate.get(element.line, 0), 0)
+            return Place(self.path, self.locate.get(id(element), 0), 0)
         return Place(self.path, element.line, element.column)
 
     def skipped_joint(self, name: str) -> bool:
@@ -91,7 +91,7 @@ def read_srdf_content(
         root: The parsed SRDF.
         path: The SRDF file (for places).
         info: The URDF's structure (joint types, mimic joints).
-        locate: For an SRDF expanded from xacro, expanded line -> source line.
+        locate: For an SRDF expanded from xacro, ``id`` of an element -> its source line.
     """
     reader = _Reader(path, info, locate)
     out = SrdfContent(root.get("name"))

@@ -375,3 +375,24 @@ def test_a_folder_path_is_a_moveit_config_package(tmp_path: Path) -> None:
     names = robot_names(str(PACKAGE.relative_to(DATA.parent)), DATA.parent)
     assert set(names.groups) == {"arm", "wrist", "gripper", "arm_gripper"}
     assert names.named_states["open"] == {"group": "gripper", "values": {"finger_joint": 0.035}}
+
+
+def test_srdf_xacro_is_expanded_and_errors_point_into_it(tmp_path: Path, mini: RobotModel) -> None:
+    ws = broken_package(tmp_path)
+    config = ws / "mini_moveit_config" / "config"
+    text = (config / "mini_arm.srdf").read_text(encoding="utf-8")
+    text = text.replace(
+        '<robot name="mini_arm">',
+        '<robot name="mini_arm" xmlns:xacro="http://www.ros.org/wiki/xacro">\n'
+        '    <xacro:property name="bend" value="1.2"/>',
+    ).replace('<joint name="joint3" value="1.2"/>', '<joint name="joint3" value="${bend}"/>')
+    (config / "mini_arm.srdf").unlink()
+    (config / "mini_arm.srdf.xacro").write_text(text, encoding="utf-8")
+    robot = load_robot({"moveit_config": str(ws / "mini_moveit_config")})
+    assert robot.named_states == mini.named_states
+    assert {g: v.joint_names for g, v in robot.groups.items()} == {
+        g: v.joint_names for g, v in mini.groups.items()
+    }
+    replace(config / "mini_arm.srdf.xacro", '<joint name="joint5"/>', '<joint name="joint6"/>')
+    [error] = load_errors(ws)
+    assert error.startswith(f"{config / 'mini_arm.srdf.xacro'}:11:0: error: groups.wrist.joints[1]")
