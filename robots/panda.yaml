@@ -6,6 +6,9 @@ name: panda
 description: Franka Emika Panda, 7-DoF arm with a parallel-jaw hand (example-robot-data)
 urdf: {package: example-robot-data, path: robots/panda_description/urdf/panda.urdf}
 srdf: {package: example-robot-data, path: robots/panda_description/srdf/panda.srdf}
+# Not its end_effector: that one's group is the arm itself (mounted on panda_hand_tcp);
+# the hand end effector is below.
+from_srdf: [groups, named_states, passive_joints, disabled_collisions]
 groups:
   # The SRDF's 'arm' as a chain: its tip panda_link8 is the default IK frame.
   panda_arm: {chain: {base: panda_link0, tip: panda_link8}}
