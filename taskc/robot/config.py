@@ -123,6 +123,8 @@ class RobotSources(_Strict):
 
 
 class _Named(_Strict):
+    """The name and description of a robot config (listed first in its keys)."""
+
     name: str | None = Field(
         default=None,
         description="The robot's name (default: the SRDF's, else the URDF's robot name).",

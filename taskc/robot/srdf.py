@@ -63,6 +63,8 @@ class SrdfContent:
 
 
 class _Reader:
+    """Places of SRDF elements, and which joints a fixed-base planner skips."""
+
     def __init__(self, path: Path, info: UrdfInfo, locate: dict[int, int] | None) -> None:
         self.path = path
         self.info = info
