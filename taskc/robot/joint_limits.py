@@ -10,8 +10,10 @@ import yaml
 
 from taskc.errors import closest
 from taskc.robot.srdf import Place
-from taskc.robot.yamlmarks import MarkedDocument, YamlPath, load_marked_file
+from taskc.robot.yamlmarks import YamlPath, load_marked_file
 
+#: MoveIt 2 config packages nest the limits under this key (a ROS 2 parameter namespace).
+_WRAPPER = "robot_description_planning"
 _TOP = ("default_velocity_scaling_factor", "default_acceleration_scaling_factor", "joint_limits")
 _BOOLS = (
     "has_position_limits",
@@ -68,14 +70,18 @@ def read_joint_limits(path: Path) -> JointLimitsContent:
         out.problems.append((Place(path, 0, 0), f"cannot read the joint limits: {exc}"))
         return out
 
+    data = doc.data if doc.data is not None else {}
+    prefix: YamlPath = ()
+    if isinstance(data, dict) and isinstance(data.get(_WRAPPER), dict):
+        data, prefix = data[_WRAPPER], (_WRAPPER,)  # the ROS 2 parameter form
+
     def place(at: YamlPath) -> Place:
-        mark = doc.mark(at)
+        mark = doc.mark((*prefix, *at))
         return Place(path, mark.line, mark.column)
 
     def problem(at: YamlPath, message: str) -> None:
         out.problems.append((place(at), message))
 
-    data = doc.data if doc.data is not None else {}
     if not isinstance(data, dict):
         problem((), "joint_limits.yaml must be a mapping with 'joint_limits'")
         return out
@@ -95,14 +101,12 @@ def read_joint_limits(path: Path) -> JointLimitsContent:
     if not isinstance(joints, dict):
         problem(("joint_limits",), "joint_limits must map joint names to their limits")
         return out
-    _joints(doc, joints, out, place, problem)
+    _joints(joints, out, place, problem)
     out.places[("acceleration_limits",)] = place(("joint_limits",))
     return out
 
 
-def _joints(
-    doc: MarkedDocument, joints: dict[str, Any], out: JointLimitsContent, place: Any, problem: Any
-) -> None:
+def _joints(joints: dict[str, Any], out: JointLimitsContent, place: Any, problem: Any) -> None:
     velocity: dict[str, float] = {}
     acceleration: dict[str, float] = {}
     for joint, limits in joints.items():

@@ -249,7 +249,8 @@ def _state_ok(ctx: Context, at: YamlPath, group: Group, values: dict[str, float]
         else:
             i = index[joint]
             lo, hi = ctx.model.lowerPositionLimit[i], ctx.model.upperPositionLimit[i]
-            if not lo - 1e-9 <= value <= hi + 1e-9:
+            from_srdf = ctx.report.origin(jat) is not None  # kept as MoveIt keeps it
+            if not from_srdf and not lo - 1e-9 <= value <= hi + 1e-9:
                 ctx.report.error(
                     jat, f"{value} is outside the limits [{lo}, {hi}] of joint '{joint}'"
                 )
@@ -319,8 +320,13 @@ def build_limits(ctx: Context) -> tuple[FloatArray, FloatArray]:
     if missing:
         ctx.report.error(
             ("acceleration_limits",),
-            f"no acceleration limit for {', '.join(missing)}; "
-            "list them or set default_acceleration_limit",
+            f"no acceleration limit for {', '.join(missing)}; list them or set "
+            "default_acceleration_limit"
+            + (
+                " (in joint_limits.yaml: has_acceleration_limits: true and max_acceleration)"
+                if ctx.report.origin(("acceleration_limits",)) is not None
+                else ""
+            ),
         )
     return velocity, acceleration
 

@@ -12,7 +12,7 @@ from pydantic import Field, PlainValidator, Tag, ValidationError, field_validato
 from pydantic.json_schema import SkipJsonSchema
 from pydantic_core import PydanticCustomError
 
-from taskc.robot.config import RobotSources
+from taskc.robot.config import RobotConfig
 from taskc.spec import registry
 from taskc.spec.fields import (
     Bool,
@@ -97,10 +97,11 @@ class TaskSpec(SpecModel):
     """
 
     task: Name = Field(description="The task's name.")
-    robot: Name | RobotSources = Field(
+    robot: Name | RobotConfig = Field(
         description="A bundled robot config (panda, ur5, baxter), a path to a robot YAML or "
         "to a MoveIt config package folder, or {moveit_config: FOLDER, package_dirs: [...]} "
-        "/ {urdf, srdf, joint_limits, ...} (paths relative to this file)."
+        "/ {urdf, srdf, joint_limits, ...} and any robot config key (paths relative to this "
+        "file)."
     )
     scene: SceneSpec = Field(
         default_factory=SceneSpec,

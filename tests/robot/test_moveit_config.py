@@ -213,12 +213,9 @@ def test_srdf_errors_name_the_srdf_line(tmp_path: Path) -> None:
     srdf = ws / "mini_moveit_config" / "config" / "mini_arm.srdf"
     replace(srdf, '<joint name="joint5"/>', '<joint name="joint6"/>')
     replace(srdf, 'parent_link="flange" group="gripper"', 'parent_link="flange" group="griper"')
-    replace(srdf, '<joint name="joint3" value="1.2"/>', '<joint name="joint3" value="9"/>')
     assert load_errors(ws) == [
         f"{srdf}:10:9: error: groups.wrist.joints[1]: unknown joint 'joint6' "
         "(did you mean 'joint5'?)",
-        f"{srdf}:31:9: error: named_states.arm.ready.joint3: 9.0 is outside the limits "
-        "[-2.5, 2.5] of joint 'joint3'",
         f"{srdf}:43:5: error: end_effectors.hand.group: unknown group 'griper' "
         "(did you mean 'gripper'?)",
     ]
@@ -396,3 +393,36 @@ def test_srdf_xacro_is_expanded_and_errors_point_into_it(tmp_path: Path, mini: R
     replace(config / "mini_arm.srdf.xacro", '<joint name="joint5"/>', '<joint name="joint6"/>')
     [error] = load_errors(ws)
     assert error.startswith(f"{config / 'mini_arm.srdf.xacro'}:11:0: error: groups.wrist.joints[1]")
+
+
+def test_what_moveit_accepts_loads(tmp_path: Path) -> None:
+    """ROS 2 parameter form of joint_limits.yaml, an SRDF state outside the limits."""
+    ws = broken_package(tmp_path)
+    config = ws / "mini_moveit_config" / "config"
+    limits = config / "joint_limits.yaml"
+    text = limits.read_text(encoding="utf-8")
+    body = "".join(f"  {line}\n" if line.strip() else "\n" for line in text.splitlines())
+    limits.write_text(f"robot_description_planning:\n{body}", encoding="utf-8")
+    replace(config / "mini_arm.srdf", '"joint3" value="1.2"', '"joint3" value="2.6"')
+    robot = load_robot({"moveit_config": str(ws / "mini_moveit_config")})
+    assert robot.named_states["ready"].values["joint3"] == 2.6  # MoveIt keeps it too
+    assert robot.upper[robot.joint_index("joint3")] == 2.5
+    assert robot.origin.velocity_scaling == 0.5
+    assert robot.velocity_limits[robot.joint_index("joint1")] == 1.5
+
+
+def test_missing_acceleration_limits_point_at_joint_limits_yaml(tmp_path: Path) -> None:
+    ws = broken_package(tmp_path)
+    limits = ws / "mini_moveit_config" / "config" / "joint_limits.yaml"
+    replace(limits, "    has_acceleration_limits: true\n    max_acceleration: 0.5", "")
+    assert load_errors(ws) == [
+        f"{limits}:5:1: error: acceleration_limits: no acceleration limit for finger_joint; "
+        "list them or set default_acceleration_limit (in joint_limits.yaml: "
+        "has_acceleration_limits: true and max_acceleration)"
+    ]
+    sources = {
+        "moveit_config": str(ws / "mini_moveit_config"),
+        "default_acceleration_limit": 0.25,
+    }
+    robot = load_robot(sources)
+    assert robot.acceleration_limits[robot.joint_index("finger_joint")] == 0.25
