@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from taskc.cli.common import XacroArgs, xacro_arguments
+from taskc.cli.common import RootOption, XacroArgs, echo, xacro_arguments
 
 
 def validate(
@@ -21,6 +20,7 @@ def validate(
         ),
     ] = False,
     xacro_arg: XacroArgs = None,
+    root: RootOption = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
@@ -33,20 +33,20 @@ def validate(
     diagnostics = []
     with command_line_xacro_args(xacro_arguments(xacro_arg)):
         for file in files:
-            diagnostics.extend(validate_task_file(file))
+            diagnostics.extend(validate_task_file(file, root=root))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
-        print(json.dumps([d.to_dict() for d in diagnostics], indent=2))
+        echo(json.dumps([d.to_dict() for d in diagnostics], indent=2))
     else:
         for d in diagnostics:
-            print(str(d))
+            echo(str(d))
         bad = len({d.file for d in errors})
         if errors:
             noun = "error" if len(errors) == 1 else "errors"
-            print(f"{len(errors)} {noun} in {bad} of {len(files)} file(s)", file=sys.stderr)
+            echo(f"{len(errors)} {noun} in {bad} of {len(files)} file(s)", err=True)
         else:
             warnings = len(diagnostics)
             note = f" ({warnings} warning{'s' if warnings != 1 else ''})" if warnings else ""
-            print(f"{len(files)} file(s) valid{note}", file=sys.stderr)
+            echo(f"{len(files)} file(s) valid{note}", err=True)
     if errors:
         raise typer.Exit(1)

@@ -12,6 +12,7 @@ from typing import Annotated
 
 import typer
 
+from taskc.cli.common import echo
 from taskc.errors import ConfigError, TaskcError
 
 NO_DISPLAY = (
@@ -97,7 +98,7 @@ def view(
         check_recording(file)
         warning = version_warning(file)
         if warning:
-            print(f"warning: {warning}", file=sys.stderr)
+            echo(f"warning: {warning}", err=True)
         binary = rerun_binary()
         if web:
             code = serve_recording(binary, file, port=port, bind=bind, on_ready=ready)
@@ -105,10 +106,10 @@ def view(
             code = spawn_viewer(binary, file)
     except ConfigError as error:
         for d in error.diagnostics:
-            print(f"{d.file}: error: {d.message}", file=sys.stderr)
+            echo(f"{d.file}: error: {d.message}", err=True)
         raise typer.Exit(1) from None
     except TaskcError as error:
-        print(f"error: {error}", file=sys.stderr)
+        echo(f"error: {error}", err=True)
         raise typer.Exit(1) from None
     if code:
         raise typer.Exit(code)

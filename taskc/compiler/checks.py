@@ -9,6 +9,7 @@ will. Runs on the robot's cached names (:mod:`taskc.compiler.robot_names`).
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from typing import Any
 
@@ -358,16 +359,23 @@ def _node_index(task: LoadedTask) -> dict[YamlPath, Node]:
     return index
 
 
+def _parts(path: str) -> YamlPath:
+    """A formatted YAML path (``package_dirs[0]``) as keys and indices."""
+    return tuple(
+        int(index) if index else key for key, index in re.findall(r"([^.\[\]]+)|\[(\d+)\]", path)
+    )
+
+
 def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     """Every robot and scene name of a task; an unknown robot is reported at ``robot:``."""
     try:
-        robot = robot_names(task.spec.robot, task.directory or ".")
+        robot = robot_names(task.spec.robot, task.directory or ".", task.root or None)
     except RobotConfigError as error:
         out = []
         for d in error.diagnostics:
             about_mapping = isinstance(task.spec.robot, RobotSources) and bool(d.path)
             if d.line == 0 and (not d.file or about_mapping):
-                at = ("robot", *d.path.split(".")) if d.path else ("robot",)
+                at = ("robot", *_parts(d.path))
                 out.append(task.diagnostic(at, d.message))
             else:
                 out.append(d)

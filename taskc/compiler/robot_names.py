@@ -15,12 +15,14 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
 from taskc.robot.config import RobotSources
+from taskc.safetext import quote
+from taskc.spec.files import FileRefused, confine, read_bytes
 
 FORMAT = "taskc.robot-names/1"
 
@@ -73,27 +75,68 @@ def cache_dir() -> Path:
 
 
 def robot_source(
-    robot: str | RobotSources, base_dir: str | os.PathLike[str] = "."
+    robot: str | RobotSources, base_dir: str | os.PathLike[str] = ".", root: str | None = None
 ) -> Path | RobotSources:
     """What ``load_robot`` takes for a task's ``robot:``: a config file, or the sources mapping.
 
     A path to a folder means that folder as a MoveIt config package.
 
+    Args:
+        robot: A bundled name, a config or package path, or a task's ``robot:`` mapping.
+        base_dir: The task file's directory.
+        root: When given, the config, the package and the files a mapping names must
+            stay inside this directory (``package_dirs`` and data packages need not).
+
     Raises:
-        RobotConfigError: No such bundled robot or file (with the closest bundled name).
+        RobotConfigError: No such bundled robot or file (with the closest bundled name),
+            or a path leaving the root.
     """
     if isinstance(robot, RobotSources):
+        if root is not None:
+            _confine_sources(robot, base_dir, root)
         return robot
     if "/" in robot and (Path(base_dir) / Path(robot).expanduser()).is_dir():
+        if root is not None:
+            _confine(robot, base_dir, root, "", "robot package")
         return RobotSources(moveit_config=robot)
-    return config_path(robot, base_dir)
+    return config_path(robot, base_dir, root)
 
 
-def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Path:
+def _confine(path: str, base_dir: str | os.PathLike[str], root: str, at: str, what: str) -> None:
+    """Raise when ``path`` (relative to ``base_dir``) leaves ``root``; ``at`` is its key."""
+    try:
+        confine(path, os.fspath(base_dir), root)
+    except FileRefused as refused:
+        message = f"{what} {quote(path)}: it {refused}"
+        raise RobotConfigError([Diagnostic("", 0, 0, at, message)]) from None
+
+
+def _confine_sources(sources: RobotSources, base_dir: str | os.PathLike[str], root: str) -> None:
+    """The paths of a task's ``robot:`` mapping stay inside ``root``.
+
+    ``package_dirs`` are exempt: they say where ROS packages are installed (often
+    ``/opt/ros/DISTRO/share``), as ``ROS_PACKAGE_PATH`` does, and only files the
+    robot's own URDF, xacro and SRDF name are looked up in them.
+    """
+    for key in ("moveit_config", "urdf", "srdf", "joint_limits"):
+        value = getattr(sources, key)
+        if isinstance(value, str):  # a {package, path} reference is installed data
+            _confine(value, base_dir, root, key, key)
+
+
+def config_path(
+    name_or_path: str, base_dir: str | os.PathLike[str] = ".", root: str | None = None
+) -> Path:
     """The config file a task's ``robot:`` means: a bundled name, or a path from the task file.
 
+    Args:
+        name_or_path: A bundled robot's name or a config path (relative to ``base_dir``).
+        base_dir: The task file's directory.
+        root: When given, a path must stay inside this directory, as includes do.
+
     Raises:
-        RobotConfigError: No such bundled robot or file (with the closest bundled name).
+        RobotConfigError: No such bundled robot or file (with the closest bundled name), or
+            a path leaving the root.
     """
     from taskc.robot import resources
 
@@ -107,6 +150,8 @@ def config_path(name_or_path: str, base_dir: str | os.PathLike[str] = ".") -> Pa
         raise RobotConfigError(
             [Diagnostic("", 0, 0, "", f"{message}; give a bundled robot or a path to a config")]
         )
+    if root is not None:
+        _confine(name_or_path, base_dir, root, "", "robot config")
     path = Path(base_dir) / Path(name_or_path).expanduser()
     if not path.is_file():
         raise RobotConfigError([Diagnostic("", 0, 0, "", f"robot config file not found: '{path}'")])
@@ -134,17 +179,30 @@ def _cache_file(source: Path | RobotSources, key: str) -> Path:
 
 
 def _read(cache: Path) -> RobotNames | None:
+    """The cached names, or None when the cache is missing, stale or not what was written."""
     try:
-        data = json.loads(cache.read_text(encoding="utf-8"))
-        if data.get("format") != FORMAT:
+        data = json.loads(read_bytes(cache))
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
             return None
         for name, mtime, size in data["sources"]:
             st = os.stat(name)
             if st.st_mtime_ns != mtime or st.st_size != size:
                 return None
-        return RobotNames(**data["names"])
-    except (OSError, ValueError, KeyError, TypeError):
+        names = data["names"]
+        return RobotNames(**names) if _well_formed(names) else None
+    except (OSError, ValueError, KeyError, TypeError, RecursionError):
         return None
+
+
+def _well_formed(names: Any) -> bool:
+    """Whether cached names have every field of :class:`RobotNames`, each of the right kind."""
+    if not isinstance(names, dict):
+        return False
+    kinds = {"str": str, "dict": dict, "list": list}
+    expected = {f.name: kinds[str(f.type).partition("[")[0]] for f in fields(RobotNames)}
+    return set(names) == set(expected) and all(
+        isinstance(names[k], kind) for k, kind in expected.items()
+    )
 
 
 def _from_model(
@@ -187,6 +245,7 @@ _MEMO: dict[str, RobotNames] = {}
 def robot_names(
     robot: str | RobotSources,
     base_dir: str | os.PathLike[str] = ".",
+    root: str | None = None,
     xacro_args: dict[str, str] | None = None,
 ) -> RobotNames:
     """The names of a robot, from the disk cache when its files are unchanged.
@@ -195,6 +254,8 @@ def robot_names(
         robot: A bundled robot's name, a config path (relative to ``base_dir``) or a
             task's ``robot:`` mapping (``moveit_config``, ...).
         base_dir: The task file's directory.
+        root: When given, paths in the task (a config, a MoveIt package, its files) must
+            stay inside this directory; ``package_dirs`` need not.
         xacro_args: ``xacro:arg`` values given on the command line.
 
     Raises:
@@ -204,7 +265,7 @@ def robot_names(
 
     args = {**given_xacro_args(), **dict(xacro_args or {})}
     base = Path(base_dir).resolve()
-    source = robot_source(robot, base)
+    source = robot_source(robot, base, root)
     key = _key(source, base, args)
     found = _MEMO.get(key)
     if found is not None:

@@ -4,7 +4,13 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, get_args
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, model_validator
+
+Str = Annotated[str, Strict()]
+"""A string as written: ``on`` or ``no`` stay strings, a number is not turned into one."""
+
+Float = Annotated[float, Strict(), AllowInfNan(False)]
+"""A finite number (an integer is accepted); ``'1e-3'`` in quotes is not a number."""
 
 
 class _Strict(BaseModel):
@@ -14,12 +20,12 @@ class _Strict(BaseModel):
 class PackageFile(_Strict):
     """A file inside an installed data package, e.g. example-robot-data."""
 
-    package: str = Field(description="Package name; 'example-robot-data' is the one known today.")
-    path: str = Field(description="Path of the file inside the package's data folder.")
+    package: Str = Field(description="Package name; 'example-robot-data' is the one known today.")
+    path: Str = Field(description="Path of the file inside the package's data folder.")
 
 
 FileRef = Annotated[
-    str | PackageFile,
+    Str | PackageFile,
     Field(description="A path relative to the config file, or {package, path}."),
 ]
 
@@ -27,19 +33,19 @@ FileRef = Annotated[
 class ChainSpec(_Strict):
     """A serial chain: every active joint on the path from ``base`` to ``tip``."""
 
-    base: str = Field(description="The chain's base link.")
-    tip: str = Field(description="The chain's tip link (must be a descendant of base).")
+    base: Str = Field(description="The chain's base link.")
+    tip: Str = Field(description="The chain's tip link (must be a descendant of base).")
 
 
 class GroupSpec(_Strict):
     """A planning group: the union of a chain, joints, links' joints and subgroups (as SRDF)."""
 
     chain: ChainSpec | None = Field(default=None, description="A base-to-tip kinematic chain.")
-    joints: list[str] | None = Field(default=None, description="An explicit list of joints.")
-    links: list[str] | None = Field(
+    joints: list[Str] | None = Field(default=None, description="An explicit list of joints.")
+    links: list[Str] | None = Field(
         default=None, description="Links whose parent joints the group moves (as MoveIt's)."
     )
-    subgroups: list[str] | None = Field(
+    subgroups: list[Str] | None = Field(
         default=None, description="The union of other groups, e.g. both arms."
     )
 
@@ -53,9 +59,9 @@ class GroupSpec(_Strict):
 class EndEffectorSpec(_Strict):
     """An end effector: a group (the hand) mounted on a link of another group."""
 
-    group: str = Field(description="The end effector's own group (e.g. the fingers).")
-    parent_link: str = Field(description="The link the end effector is mounted on.")
-    parent_group: str | None = Field(
+    group: Str = Field(description="The end effector's own group (e.g. the fingers).")
+    parent_link: Str = Field(description="The link the end effector is mounted on.")
+    parent_group: Str | None = Field(
         default=None, description="The group that moves the parent link (e.g. the arm)."
     )
 
@@ -63,9 +69,9 @@ class EndEffectorSpec(_Strict):
 class ToolFrameSpec(_Strict):
     """A named frame fixed to a link, e.g. a tool centre point."""
 
-    parent: str = Field(description="The link (or earlier tool frame) the frame is fixed to.")
-    xyz: tuple[float, float, float] = Field(default=(0.0, 0.0, 0.0), description="Offset, m.")
-    rpy: tuple[float, float, float] = Field(
+    parent: Str = Field(description="The link (or earlier tool frame) the frame is fixed to.")
+    xyz: tuple[Float, Float, Float] = Field(default=(0.0, 0.0, 0.0), description="Offset, m.")
+    rpy: tuple[Float, Float, Float] = Field(
         default=(0.0, 0.0, 0.0), description="Rotation, rad (roll, pitch, yaw; URDF convention)."
     )
 
@@ -84,7 +90,7 @@ class RobotSources(_Strict):
     file that names them.
     """
 
-    moveit_config: str | None = Field(
+    moveit_config: Str | None = Field(
         default=None,
         description="A MoveIt config package: config/*.srdf[.xacro], config/*.urdf[.xacro] "
         "and config/joint_limits.yaml are used unless urdf/srdf/joint_limits name others.",
@@ -101,17 +107,17 @@ class RobotSources(_Strict):
         default_factory=lambda: list(SRDF_PARTS),
         description="What is taken from the SRDF (default: all of it).",
     )
-    joint_limits: str | None = Field(
+    joint_limits: Str | None = Field(
         default=None,
         description="MoveIt's joint_limits.yaml: velocity and acceleration limits, and its "
         "scaling factors as the planners' defaults.",
     )
-    package_dirs: list[str] = Field(
+    package_dirs: list[Str] = Field(
         default_factory=list,
         description="Folders where package://NAME/ and $(find NAME) resolve: a folder NAME "
         "in them, or one whose package.xml declares NAME.",
     )
-    xacro_args: dict[str, str] = Field(
+    xacro_args: dict[Str, Str] = Field(
         default_factory=dict, description="Values of the xacro files' xacro:arg (NAME: VALUE)."
     )
 
@@ -125,11 +131,11 @@ class RobotSources(_Strict):
 class _Named(_Strict):
     """The name and description of a robot config (listed first in its keys)."""
 
-    name: str | None = Field(
+    name: Str | None = Field(
         default=None,
         description="The robot's name (default: the SRDF's, else the URDF's robot name).",
     )
-    description: str = Field(default="", description="One line shown by `taskc robots`.")
+    description: Str = Field(default="", description="One line shown by `taskc robots`.")
 
 
 class RobotConfig(RobotSources, _Named):
@@ -139,46 +145,46 @@ class RobotConfig(RobotSources, _Named):
     name replaces the SRDF's.
     """
 
-    groups: dict[str, GroupSpec] = Field(
+    groups: dict[Str, GroupSpec] = Field(
         default_factory=dict, description="Planning groups by name (in addition to the SRDF's)."
     )
-    end_effectors: dict[str, EndEffectorSpec] = Field(
+    end_effectors: dict[Str, EndEffectorSpec] = Field(
         default_factory=dict, description="End effectors by name."
     )
-    named_states: dict[str, dict[str, dict[str, float]]] = Field(
+    named_states: dict[Str, dict[Str, dict[Str, Float]]] = Field(
         default_factory=dict,
         description="Per group: state name -> {joint: value}; every joint of the group is set.",
     )
-    tool_frames: dict[str, ToolFrameSpec] = Field(
+    tool_frames: dict[Str, ToolFrameSpec] = Field(
         default_factory=dict, description="Extra frames fixed to links, by name."
     )
-    acceleration_limits: dict[str, float] = Field(
+    acceleration_limits: dict[Str, Float] = Field(
         default_factory=dict, description="Per joint, rad/s² (m/s² for prismatic joints)."
     )
-    default_acceleration_limit: float | None = Field(
+    default_acceleration_limit: Float | None = Field(
         default=None, gt=0, description="For joints not in acceleration_limits; else all needed."
     )
-    velocity_limits: dict[str, float] = Field(
+    velocity_limits: dict[Str, Float] = Field(
         default_factory=dict, description="Per joint overrides of the URDF's velocity limits."
     )
-    default_velocity_scaling_factor: float = Field(
+    default_velocity_scaling_factor: Float = Field(
         default=1.0,
         gt=0,
         le=1,
         description="The planners' max_velocity_scaling_factor where a task sets none "
         "(default: joint_limits.yaml's, else 1).",
     )
-    default_acceleration_scaling_factor: float = Field(
+    default_acceleration_scaling_factor: Float = Field(
         default=1.0,
         gt=0,
         le=1,
         description="The planners' max_acceleration_scaling_factor where a task sets none "
         "(default: joint_limits.yaml's, else 1).",
     )
-    passive_joints: list[str] = Field(
+    passive_joints: list[Str] = Field(
         default_factory=list,
         description="Joints kept in the state but never planned (no group may hold them).",
     )
-    disabled_collisions: list[tuple[str, str]] = Field(
+    disabled_collisions: list[tuple[Str, Str]] = Field(
         default_factory=list, description="Link pairs never checked, in addition to the SRDF's."
     )

@@ -15,6 +15,7 @@ from taskc.robot.diagnostics import Reporter
 from taskc.robot.sources import resolve_file
 from taskc.robot.xacro import XacroError, expand_xacro, xacro_arg_defaults
 from taskc.robot.xmlread import XmlElement, XmlProblem, parse_xml, parse_xml_file
+from taskc.spec.files import read_bytes
 
 
 @dataclass
@@ -140,7 +141,7 @@ def _line_map(path: Path, root: XmlElement) -> dict[int, int]:
     Elements are matched in document order by tag and name (``link1`` for pairs).
     """
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
+        lines = read_bytes(path).decode("utf-8", errors="replace").splitlines()
     except OSError:
         return {}
     out: dict[int, int] = {}
@@ -190,6 +191,6 @@ def _write_cached(source: Path, text: str) -> Path:
 def mentions_packages(path: Path) -> bool:
     """Whether a plain URDF uses ``package://`` URIs."""
     try:
-        return "package://" in path.read_text(encoding="utf-8")
+        return b"package://" in read_bytes(path)
     except (OSError, UnicodeDecodeError):
         return False

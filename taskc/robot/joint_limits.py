@@ -6,11 +6,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from taskc.errors import closest
 from taskc.robot.srdf import Place
-from taskc.robot.yamlmarks import YamlPath, load_marked_file
+from taskc.spec.loader import load_yaml
+from taskc.spec.source import YamlPath
 
 #: MoveIt 2 config packages nest the limits under this key (a ROS 2 parameter namespace).
 _WRAPPER = "robot_description_planning"
@@ -58,16 +57,11 @@ class JointLimitsContent:
 def read_joint_limits(path: Path) -> JointLimitsContent:
     """Parse and check a ``joint_limits.yaml``; problems are collected, not raised."""
     out = JointLimitsContent()
-    try:
-        doc = load_marked_file(path)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line, col = (mark.line + 1, mark.column + 1) if mark is not None else (0, 0)
-        what = getattr(exc, "problem", None) or str(exc)
-        out.problems.append((Place(path, line, col), f"invalid YAML: {what}"))
-        return out
-    except (OSError, UnicodeDecodeError) as exc:
-        out.problems.append((Place(path, 0, 0), f"cannot read the joint limits: {exc}"))
+    doc = load_yaml(path, includes=False)
+    if not doc.ok:
+        for d in doc.diagnostics:
+            if d.severity == "error":
+                out.problems.append((Place(Path(d.file), d.line, d.column), d.message))
         return out
 
     data = doc.data if doc.data is not None else {}
@@ -76,7 +70,7 @@ def read_joint_limits(path: Path) -> JointLimitsContent:
         data, prefix = data[_WRAPPER], (_WRAPPER,)  # the ROS 2 parameter form
 
     def place(at: YamlPath) -> Place:
-        mark = doc.mark((*prefix, *at))
+        mark = doc.marks.locate((*prefix, *at), key=True)
         return Place(path, mark.line, mark.column)
 
     def problem(at: YamlPath, message: str) -> None:

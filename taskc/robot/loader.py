@@ -9,8 +9,6 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
 from taskc.robot import resources, semantics, sources
 from taskc.robot.collision import build_collision_model
@@ -29,6 +27,7 @@ from taskc.robot.model import RobotModel, RobotOrigin
 from taskc.robot.srdf import Place, SrdfContent, read_srdf_content
 from taskc.robot.urdf import UrdfInfo
 from taskc.robot.xacro import given_xacro_args
+from taskc.spec.loader import load_yaml
 
 _cache: dict[tuple[Any, ...], RobotModel] = {}
 _lock = threading.Lock()
@@ -270,9 +269,5 @@ def _gather(
 
 def read_description(name: str) -> str:
     """The ``description`` line of a bundled config, read without building the robot."""
-    path = resources.bundled_dir() / f"{name}.yaml"
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
-        return ""
+    data = load_yaml(resources.bundled_dir() / f"{name}.yaml", includes=False).data
     return str(data.get("description", "")) if isinstance(data, dict) else ""

@@ -7,7 +7,7 @@ from typing import Any
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.joint_limits import JointLimitsContent
 from taskc.robot.srdf import Place, SrdfContent
-from taskc.robot.yamlmarks import YamlPath
+from taskc.spec.source import YamlPath
 
 #: Keys whose entries the SRDF and joint_limits.yaml provide (by name).
 _BY_NAME = ("groups", "end_effectors", "velocity_limits", "acceleration_limits")

@@ -17,7 +17,7 @@ from typing import Any
 
 from taskc.robot.urdf import UrdfInfo
 from taskc.robot.xmlread import XmlElement
-from taskc.robot.yamlmarks import YamlPath
+from taskc.spec.source import YamlPath
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from taskc.robot.xmlread import XmlProblem, parse_xml
+from taskc.spec.files import read_bytes
 
 _lock = threading.Lock()
 _command_line: ContextVar[dict[str, str] | None] = ContextVar("taskc_xacro_args", default=None)
@@ -63,7 +64,7 @@ class Expanded:
 def xacro_arg_defaults(path: Path) -> dict[str, str]:
     """The ``<xacro:arg name default>`` declarations of a file (not its includes)."""
     try:
-        root = parse_xml(path.read_bytes())
+        root = parse_xml(read_bytes(path))
     except (OSError, XmlProblem):
         return {}
     return {
@@ -84,7 +85,7 @@ def expand_xacro(path: Path, args: Mapping[str, str], packages: Mapping[str, Pat
             other xacro error, located in the file where known.
     """
     try:
-        source = path.read_bytes()
+        source = read_bytes(path)
     except OSError as exc:
         raise XacroError(f"cannot read the file: {exc}", path) from None
     try:
@@ -121,7 +122,7 @@ def _located(exc: Exception, file: Path) -> XacroError:
         message = f"{message}; add the folder holding it to package_dirs"
     line = column = 0
     try:
-        text = file.read_text(encoding="utf-8")
+        text = read_bytes(file).decode("utf-8", errors="replace")
     except OSError:
         text = ""
     quoted = re.findall(r"['\"]([^'\"]+)['\"]", message)

@@ -6,6 +6,8 @@ import xml.parsers.expat
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from taskc.spec.files import read_bytes
+
 
 class XmlProblem(Exception):
     """A file that is not well-formed XML, or that uses DTDs or entities.
@@ -94,6 +96,6 @@ def parse_xml_file(path: Path) -> XmlElement:
 
     Raises:
         XmlProblem: As ``parse_xml``.
-        OSError: When the file cannot be read.
+        OSError: When the file cannot be read (or is not a regular file of at most 16 MB).
     """
-    return parse_xml(path.read_bytes())
+    return parse_xml(read_bytes(path))

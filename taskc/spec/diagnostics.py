@@ -20,8 +20,37 @@ from taskc.spec.properties import PropertiesSpec
 from taskc.spec.source import SourceMap, YamlPath, format_path
 
 
+class Unquoted:
+    """A bad input that a message names by its kind only: it came from an included file.
+
+    Included files may hold secrets (``include: env.yaml``), so their values are
+    never echoed: ``expected a number, got a string (from an included file)``.
+    """
+
+    def __init__(self, value: Any) -> None:
+        self.kind = describe(value) if isinstance(value, dict | list | tuple) else _kind(value)
+
+    def __str__(self) -> str:
+        return f"{self.kind} (from an included file)"
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true or false"
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, int | float):
+        return "a number"
+    return "a string" if isinstance(value, str) else type(value).__name__
+
+
 def describe(value: Any) -> str:
-    """How a bad input is shown in a message: ``'abc'``, ``12``, ``true``, ``a mapping``."""
+    """How a bad input is shown in a message: ``'abc'``, ``12``, ``true``, ``a mapping``.
+
+    A string is cut to 40 characters; an :class:`Unquoted` input shows only its kind.
+    """
+    if isinstance(value, Unquoted):
+        return str(value)
     if isinstance(value, bool):
         return "true" if value else "false"
     if value is None:
@@ -148,6 +177,12 @@ _SIMPLE = {
     "none_required": "takes no value, got {input}",
     "string_too_short": "must not be empty",
 }
+
+
+def simple_message(error: ErrorDetails) -> str | None:
+    """The message of a scalar type error (``expected a number, got 'yes'``), if it is one."""
+    template = _SIMPLE.get(error["type"])
+    return None if template is None else template.format(input=describe(error["input"]))
 
 
 def _stage_message(value: Any) -> tuple[str, bool]:
@@ -311,6 +346,8 @@ def from_validation_error(
     out: list[Diagnostic] = []
     for e, model, offset in details:
         path = yaml_path_of(e["loc"])
+        if marks.locate(path).file != marks.file:
+            e = {**e, "input": Unquoted(e["input"])}
         # A list whose items failed also reports "too short": drop that echo.
         if e["type"] == "too_short" and any(
             len(p) > len(path) and p[: len(path)] == path for p in failed

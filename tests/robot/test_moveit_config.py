@@ -27,6 +27,7 @@ PACKAGE = DATA / "mini_moveit_config"
 SRDF = PACKAGE / "config" / "mini_arm.srdf"
 LIMITS = PACKAGE / "config" / "joint_limits.yaml"
 TASK = Path(__file__).resolve().parent / "tasks" / "mini_pick_place.yaml"
+TESTS = DATA.parents[1]  # holds the task and the package: the root the task needs
 SOURCES = {"moveit_config": str(PACKAGE), "package_dirs": [str(DATA)]}
 
 
@@ -164,10 +165,11 @@ def test_explicit_form_matches_the_package(mini: RobotModel) -> None:
 
 def test_pick_place_plans_and_checks(tmp_path: Path) -> None:
     runner = CliRunner()
-    result = runner.invoke(app, ["validate", str(TASK)])
+    result = runner.invoke(app, ["validate", str(TASK), "--root", str(TESTS)])
     assert result.exit_code == 0, result.output
     out = tmp_path / "out"
-    result = runner.invoke(app, ["plan", str(TASK), "--no-record", "-o", str(out), "-n", "1"])
+    args = ["plan", str(TASK), "--root", str(TESTS), "--no-record", "-o", str(out), "-n", "1"]
+    result = runner.invoke(app, args)
     assert result.exit_code == 0, result.output
     result = runner.invoke(app, ["check", str(out / "solution.json")])
     assert result.exit_code == 0, result.output
@@ -184,6 +186,40 @@ def test_pick_place_plans_and_checks(tmp_path: Path) -> None:
         speeds = segment.velocities()
         assert speeds is not None
         assert np.all(np.abs(speeds) <= 0.5 * robot.velocity_limits[index] + 1e-6)
+
+
+def test_a_package_outside_the_root_is_refused(tmp_path: Path) -> None:
+    result = CliRunner().invoke(app, ["validate", str(TASK)])
+    assert result.exit_code == 1
+    assert result.output.splitlines()[0] == (
+        f"{TASK}:6:18: error: robot.moveit_config: moveit_config "
+        "'../../data/moveit/mini_moveit_config': it leaves the root "
+        f"'{TASK.parent}' (choose another root with --root)"
+    )
+    ws = broken_package(tmp_path)
+    task = ws / "task.yaml"
+    text = TASK.read_text(encoding="utf-8").replace("../../data/moveit", ".")
+    (tmp_path / "other").mkdir()
+    (ws / "link").symlink_to(tmp_path / "other")
+    for given in (f"{ws}/mini_moveit_config", "../elsewhere/mini_moveit_config", "link"):
+        task.write_text(text.replace("./mini_moveit_config", given), encoding="utf-8")
+        result = CliRunner().invoke(app, ["validate", str(task)])
+        assert result.exit_code == 1, given
+        assert "robot.moveit_config: moveit_config" in result.output.splitlines()[0]
+    # package_dirs may name installed packages anywhere (as ROS_PACKAGE_PATH does)
+    task.write_text(text.replace("[.]", f"[{DATA}]"), encoding="utf-8")
+    result = CliRunner().invoke(app, ["validate", str(task)])
+    assert result.exit_code == 0, result.output
+    # a robot folder given as a path is confined too
+    (tmp_path / "other" / "pkg").mkdir()
+    mapping = "robot:\n  moveit_config: ./mini_moveit_config\n  package_dirs: [.]\n"
+    assert mapping in text
+    task.write_text(text.replace(mapping, "robot: ../other/pkg\n"), encoding="utf-8")
+    result = CliRunner().invoke(app, ["validate", str(task)])
+    assert result.output.splitlines()[0] == (
+        f"{task}:5:8: error: robot: robot package '../other/pkg': it leaves the root "
+        f"'{ws}' (choose another root with --root)"
+    )
 
 
 # -- errors name the file and line ----------------------------------------------------------
@@ -317,15 +353,16 @@ def test_bad_xacro_arg_is_refused() -> None:
 
 def test_xacro_arg_on_the_command_line(tmp_path: Path) -> None:
     runner = CliRunner()
-    result = runner.invoke(app, ["validate", str(TASK), "--xacro-arg", "upper_arm_length=abc"])
+    args = ["validate", str(TASK), "--root", str(TESTS), "--xacro-arg", "upper_arm_length=abc"]
+    result = runner.invoke(app, args)
     assert result.exit_code == 1
     xacro = DATA / "description" / "urdf" / "mini_arm.urdf.xacro"
     assert result.output.splitlines()[0] == (
         f"{xacro}:68:67: error: xacro: unsupported operand type(s) for /: 'str' and 'int' "
         "when evaluating expression 'upper_arm / 2'"
     )
-    task = tmp_path / "task.yaml"
-    text = TASK.read_text(encoding="utf-8").replace("../../data/moveit", str(DATA))
+    task = broken_package(tmp_path) / "task.yaml"
+    text = TASK.read_text(encoding="utf-8").replace("../../data/moveit", ".")
     task.write_text(text.split("  - connect: move to pick")[0], encoding="utf-8")
     out = tmp_path / "out"
     args = ["plan", str(task), "--no-record", "-o", str(out), "--xacro-arg", "upper_arm_length=0.3"]
