@@ -2,9 +2,10 @@
 
 It walks the expanded tree (:mod:`taskc.compiler.tree`), so templates are
 instances of their stages and ``pick``/``place``/``simple_grasp``/
-``simple_ungrasp`` are MTC's subtrees. Stage classes are imported lazily from
-the registry's ``implementation`` paths and built as ``Cls(name, **keys)`` with
-Python values. Properties of ``properties:`` are set on the containers, every
+``simple_ungrasp`` are MTC's subtrees. Engine classes are imported lazily
+from the registry (:meth:`~taskc.spec.registry.StageType.engine`; a template's
+container is its template type's engine class) and built as ``Cls(name, **keys)``
+with Python values. Properties of ``properties:`` are set on the containers, every
 container passes the inheritable ones down (MTC ``exposeTo`` +
 ``configureInitFrom(PARENT)``), and stages that read them inherit them at
 ``init``. Planners under ``planners:`` are instantiated once and shared.
@@ -12,30 +13,24 @@ container passes the inheritable ones down (MTC ``exposeTo`` +
 
 from __future__ import annotations
 
-import importlib
 from dataclasses import dataclass, field
 from typing import Any
 
 from taskc.compiler import convert
 from taskc.compiler.monitors import MonitorError, generated_value, resolve_monitor
 from taskc.compiler.robot_names import robot_source
+from taskc.compiler.scene import build_scene, placed_object
 from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
 from taskc.core.container import ContainerBase
 from taskc.core.flags import Direction
 from taskc.core.stage import Stage
 from taskc.core.task import Task
-from taskc.errors import ConfigError
+from taskc.errors import ConfigError, Diagnostic
 from taskc.spec import registry
-from taskc.spec.planners import PLANNER_KINDS
+from taskc.spec.planners import MultiPlanner, PlannerCommon
 from taskc.spec.properties import INHERITABLE
+from taskc.spec.source import YamlPath
 from taskc.spec.validate import LoadedTask
-
-_TEMPLATE_CLASSES = {
-    "pick": "taskc.stages.pick:Pick",
-    "place": "taskc.stages.pick:Place",
-    "simple_grasp": "taskc.stages.simple_grasp:SimpleGrasp",
-    "simple_ungrasp": "taskc.stages.simple_grasp:SimpleUnGrasp",
-}
 
 
 @dataclass
@@ -63,21 +58,21 @@ class CompiledTask:
         return self.stages[id(node)]
 
 
-def _import(path: str) -> Any:
-    module, _, name = path.partition(":")
-    return getattr(importlib.import_module(module), name)
+def _with_defaults(spec: Any, defaults: dict[str, float]) -> Any:
+    """A planner spec with ``defaults`` for the scaling factors it was not given.
 
-
-def _sets(model: Any, key: str) -> bool:
-    """Whether a spec model (or one nested in it) was given ``key`` in the file."""
-    given = getattr(model, "model_fields_set", None)
-    if given is None:
-        return False
-    return key in given or any(_sets(getattr(model, name), key) for name in given)
-
-
-def _kind(data: dict[str, Any]) -> str:
-    return next(k for k in PLANNER_KINDS if k in data)
+    ``{cartesian: {...}}`` and ``{joint_interpolation: {...}}`` hold them one level down;
+    a ``multi`` planner has none (its parts are named planners with their own).
+    """
+    if isinstance(spec, PlannerCommon):
+        unset = {k: v for k, v in defaults.items() if k not in spec.model_fields_set}
+        return spec.model_copy(update=unset) if unset else spec
+    for name in ("cartesian", "joint_interpolation"):
+        inner = getattr(spec, name, None)
+        if isinstance(inner, PlannerCommon):
+            given = _with_defaults(inner, defaults)
+            return spec if given is inner else spec.model_copy(update={name: given})
+    return spec
 
 
 class Builder:
@@ -85,62 +80,68 @@ class Builder:
 
     def __init__(self, loaded: LoadedTask) -> None:
         from taskc.robot import load_robot
-        from taskc.scene.serialize import scene_from_dict
 
         self.loaded = loaded
         spec = loaded.spec
         base_dir = loaded.directory or "."
         self.robot = load_robot(robot_source(spec.robot, base_dir), base_dir=base_dir)
         q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
-        self.start_scene = scene_from_dict(
-            self.robot, convert.plain(spec.scene), q, base_dir=loaded.directory or "."
+        self.start_scene = build_scene(
+            self.robot, spec.scene, q, path=("scene",), base_dir=self.base_dir, locate=self.locate
         )
         self.solvers: dict[str, Any] = {}
         for name in spec.planners:
             self.named_solver(name, ())
 
+    @property
+    def base_dir(self) -> str:
+        """The directory relative paths (meshes) are resolved against: the task file's."""
+        return self.loaded.directory or "."
+
+    def locate(self, path: YamlPath, message: str) -> Diagnostic:
+        """An error at the node ``path`` of the task file, with its FILE:LINE:COL."""
+        return self.loaded.diagnostic(path, message)
+
     # -- planners -------------------------------------------------------------------
     def named_solver(self, name: str, trail: tuple[str, ...]) -> Any:
         """The shared solver of ``planners: NAME`` (built on first use, multi after its parts)."""
-        from taskc.solvers.factory import make_solver
-
         if name in self.solvers:
             return self.solvers[name]
         spec = self.loaded.spec.planners[name]
-        data = self.robot_defaults(spec, convert.plain(spec))
-        kind = _kind(data)
-        if kind == "multi":
-            for part in data["multi"]:
+        if isinstance(spec, MultiPlanner):
+            for part in spec.multi:
                 if part not in trail:
                     self.named_solver(part, (*trail, name))
-        self.solvers[name] = make_solver(kind, data, self.solvers)
+        self.solvers[name] = self.make_solver(spec, ("planners", name))
         return self.solvers[name]
 
-    def solver(self, ref: Any) -> Any:
-        """A stage's planner: a shared named one, or a new inline one."""
-        from taskc.solvers.factory import make_solver
-
+    def solver(self, ref: Any, path: YamlPath) -> Any:
+        """A stage's planner: a shared named one, or a new inline one (its spec at ``path``)."""
         if isinstance(ref, str):
             return self.named_solver(ref, ())
-        data = self.robot_defaults(ref, convert.plain(ref))
-        return make_solver(_kind(data), data, self.solvers)
+        return self.make_solver(ref, path)
 
-    def robot_defaults(self, spec: Any, data: dict[str, Any]) -> dict[str, Any]:
-        """``data`` with the robot's default scaling factors where the planner sets none.
+    def make_solver(self, spec: Any, path: YamlPath) -> Any:
+        """The solver of a planner spec; its errors are located at ``path``."""
+        from taskc.solvers.factory import solver_from_spec
+
+        try:
+            return solver_from_spec(self.robot_defaults(spec), self.solvers)
+        except ConfigError as error:
+            raise ConfigError([self.locate(path, d.message) for d in error.diagnostics]) from None
+
+    def robot_defaults(self, spec: Any) -> Any:
+        """``spec`` with the robot's default scaling factors where the planner sets none.
 
         MoveIt takes them from joint_limits.yaml (``default_velocity_scaling_factor``...).
         """
         origin = self.robot.origin
-        for key, value in (
-            ("max_velocity_scaling_factor", origin.velocity_scaling),
-            ("max_acceleration_scaling_factor", origin.acceleration_scaling),
-        ):
-            if value != 1.0 and "multi" not in data and not _sets(spec, key):
-                data[key] = value
-                for nested in data.values():  # {cartesian: {...}} holds its own copy
-                    if isinstance(nested, dict) and key in nested:
-                        nested[key] = value
-        return data
+        defaults = {
+            "max_velocity_scaling_factor": origin.velocity_scaling,
+            "max_acceleration_scaling_factor": origin.acceleration_scaling,
+        }
+        defaults = {k: v for k, v in defaults.items() if v != 1.0}
+        return _with_defaults(spec, defaults) if defaults else spec
 
     # -- values ---------------------------------------------------------------------
     def resolve(self, node: Node, value: Any) -> Any:
@@ -166,9 +167,9 @@ class Builder:
         """One stage key as its constructor takes it."""
         value = self.resolve(node, value)
         if key == "planner":
-            return self.solver(value)
+            return self.solver(value, (*node.origin, key))
         if key == "planners":
-            return {group: self.solver(ref) for group, ref in value.items()}
+            return {g: self.solver(r, (*node.origin, key, g)) for g, r in value.items()}
         if key == "cost":
             return convert.cost(value, self.robot)
         if key in ("ik_frame", "eef_frame"):
@@ -190,21 +191,28 @@ class Builder:
         if key == "propagate":
             return Direction(value)
         if key == "scene":
-            from taskc.scene.serialize import scene_from_dict
-
-            return scene_from_dict(self.robot, convert.plain(value))
+            where = (*node.origin, "scene")
+            return build_scene(
+                self.robot, value, None, path=where, base_dir=self.base_dir, locate=self.locate
+            )
         if key == "add":
-            from taskc.scene.serialize import object_from_dict
-
             return {
-                n: object_from_dict(self.start_scene, n, convert.plain(o)) for n, o in value.items()
+                n: placed_object(
+                    self.start_scene,
+                    n,
+                    o,
+                    path=(*node.origin, "add", n),
+                    base_dir=self.base_dir,
+                    locate=self.locate,
+                )
+                for n, o in value.items()
             }
         if key == "move":
             return {n: convert.frame_pose(p) for n, p in value.items()}
         if key == "waypoints":
             return [convert.se3(w) for w in value]
         if key == "sample":
-            return [convert.plain(s) for s in value]
+            return [convert.sampler(s) for s in value]
         if key == "monitor":
             try:
                 return resolve_monitor(self.root, node, value).path
@@ -226,12 +234,7 @@ class Builder:
             from taskc.stages.merge_motions import merge_motions
 
             kwargs.setdefault("merge", merge_motions)
-        if node.template is not None:
-            cls = _import(_TEMPLATE_CLASSES[node.template])
-        else:
-            implementation = registry.get(node.type).implementation
-            assert implementation is not None
-            cls = _import(implementation)
+        cls = self.engine(node)
         children = [self.build(child) for child in node.children]
         if node.role == "wrapper":
             stage = cls(node.name, children[0], **kwargs)
@@ -243,6 +246,22 @@ class Builder:
         if isinstance(stage, ContainerBase):
             self.container_properties(node, stage)
         return stage
+
+    def engine(self, node: Node) -> Any:
+        """The engine class of a node (its template's for a template's container).
+
+        Raises:
+            ConfigError: A plugin's ``ENGINE`` path does not import, at the stage's line.
+        """
+        entry = registry.get(node.template or node.type)
+        try:
+            return entry.engine()
+        except (ImportError, AttributeError) as exc:
+            message = (
+                f"stage type '{entry.yaml_type}': its engine class '{entry.implementation}' "
+                f"cannot be imported ({exc})"
+            )
+            raise ConfigError([self.locate(node.origin, message)]) from None
 
     def container_properties(self, node: Node, stage: ContainerBase) -> None:
         """Pass the inheritable properties down; set the ones this node defines."""

@@ -14,6 +14,8 @@ from taskc.core.context import InitContext
 from taskc.core.properties import PropertyError
 from taskc.core.solution import Solution
 from taskc.core.stage import Stage
+from taskc.spec.stages.generators import GenerateRandomPoseSpec
+from taskc.spec.stages.generators import PoseSampler as SamplerSpec
 from taskc.stages._gen_common import as_frame_pose
 from taskc.stages._gen_pose import PoseGenerator
 from taskc.stages.frames import FramePose
@@ -22,6 +24,9 @@ __all__ = ["GenerateRandomPose", "PoseSampler"]
 
 Dimension = Literal["x", "y", "z", "roll", "pitch", "yaw"]
 _AXES: dict[str, int] = {"x": 0, "y": 1, "z": 2, "roll": 0, "pitch": 1, "yaw": 2}
+
+
+_DISTRIBUTION: Literal["uniform", "normal"] = SamplerSpec.default("distribution")
 
 
 @dataclass(frozen=True)
@@ -37,7 +42,7 @@ class PoseSampler:
 
     dimension: Dimension
     width: float
-    distribution: Literal["uniform", "normal"] = "uniform"
+    distribution: Literal["uniform", "normal"] = _DISTRIBUTION
 
     def __post_init__(self) -> None:
         if self.dimension not in _AXES:
@@ -92,8 +97,8 @@ class GenerateRandomPose(PoseGenerator):
 
     Properties:
         pose (FramePose): The seed pose.
-        max_solutions (int, 20): Poses per monitored solution.
-        timeout (float, 1.0): Safety-net sampling time in s.
+        max_solutions (int): Poses per monitored solution.
+        timeout (float): Safety-net sampling time in s.
     """
 
     def __init__(
@@ -103,14 +108,19 @@ class GenerateRandomPose(PoseGenerator):
         *,
         pose: FramePose | pin.SE3 | None = None,
         sample: Iterable[PoseSampler | Mapping[str, Any] | Sequence[Any]] = (),
-        max_solutions: int = 20,
-        timeout: float | None = 1.0,
+        max_solutions: int = GenerateRandomPoseSpec.default("max_solutions"),
+        timeout: float | None = GenerateRandomPoseSpec.default("timeout"),
         **kwargs: Any,
     ) -> None:
         super().__init__(name, monitor, timeout=timeout, **kwargs)
         p = self.properties
         p.declare("pose", FramePose, description="The seed pose.")
-        p.declare("max_solutions", int, 20, "Most poses spawned per monitored solution.")
+        p.declare(
+            "max_solutions",
+            int,
+            GenerateRandomPoseSpec.default("max_solutions"),
+            "Most poses spawned per monitored solution.",
+        )
         if pose is not None:
             p.set("pose", as_frame_pose(pose))
         p.set("max_solutions", max_solutions)
@@ -120,7 +130,7 @@ class GenerateRandomPose(PoseGenerator):
         self,
         dimension: Dimension,
         width: float,
-        distribution: Literal["uniform", "normal"] = "uniform",
+        distribution: Literal["uniform", "normal"] = _DISTRIBUTION,
     ) -> None:
         """Add a sampler (MTC ``sampleDimension``)."""
         self.samplers.append(PoseSampler(dimension, width, distribution))
