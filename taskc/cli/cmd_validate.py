@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import RootOption, XacroArgs, echo, xacro_arguments
+from taskc.cli.common import PARAM_HELP, RootOption, XacroArgs, echo, parse_params, xacro_arguments
 
 
 def validate(
@@ -21,6 +21,9 @@ def validate(
     ] = False,
     xacro_arg: XacroArgs = None,
     root: RootOption = None,
+    param: Annotated[
+        list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
+    ] = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
@@ -30,10 +33,11 @@ def validate(
     from taskc.compiler.validation import validate_task_file
     from taskc.robot.xacro import command_line_xacro_args
 
+    params, origins = parse_params(param)
     diagnostics = []
     with command_line_xacro_args(xacro_arguments(xacro_arg)):
         for file in files:
-            diagnostics.extend(validate_task_file(file, root=root))
+            diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
     errors = [d for d in diagnostics if d.severity == "error"]
     if as_json:
         echo(json.dumps([d.to_dict() for d in diagnostics], indent=2))

@@ -89,3 +89,28 @@ def xacro_arguments(values: list[str] | None) -> dict[str, str]:
             )
         out[name.strip()] = rest
     return out
+
+
+PARAM_HELP = (
+    "Set a task parameter: NAME=VALUE, VALUE read as YAML (e.g. object_x=0.45 or "
+    "'pose={xyz: [0.5, 0, 0.1]}'); repeatable."
+)
+
+
+def parse_params(assignments: list[str] | None) -> tuple[dict[str, object], dict[str, str]]:
+    """The ``--param NAME=VALUE`` options as values and origins; a bad one exits 1.
+
+    Returns:
+        The values by name, and where each came from (``given by --param NAME``).
+    """
+    from taskc.spec.parameters import parse_assignment
+
+    values: dict[str, object] = {}
+    for text in assignments or []:
+        try:
+            name, value = parse_assignment(text)
+        except ValueError as exc:
+            echo(f"error: --param {exc}", err=True)
+            raise typer.Exit(1) from None
+        values[name] = value
+    return values, {name: f"given by --param {name}" for name in values}

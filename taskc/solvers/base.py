@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
-from taskc.solvers.constraints import OrientationConstraint
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.spec.planners import PlannerCommon
 
 FloatArray = NDArray[np.float64]
@@ -41,7 +41,7 @@ IntArray = NDArray[np.int64]
 RandomSource = np.random.Generator | int | None
 """A ``numpy.random.Generator``, an integer seed, or None (seed 0): never global state."""
 
-PathConstraints = Sequence[OrientationConstraint]
+PathConstraints = Sequence[PathConstraintSpec]
 """Constraints every state of a path keeps (empty: none)."""
 
 

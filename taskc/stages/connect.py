@@ -23,7 +23,7 @@ from taskc.robot.model import RobotModel
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver
-from taskc.solvers.constraints import OrientationConstraint
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.spec.stages.motion import ConnectSpec
 from taskc.stages._motion import (
     JOIN_TOLERANCE,
@@ -92,6 +92,8 @@ class Connect(Connecting):
         marker_ns: Marker namespace (default: the name).
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "connect",
@@ -99,7 +101,7 @@ class Connect(Connecting):
         planners: Mapping[str, Solver] | Sequence[tuple[str, Solver]],
         merge_mode: MergeMode = _MERGE_MODE,
         max_distance: float = ConnectSpec.default("max_distance"),
-        path_constraints: Sequence[OrientationConstraint] | None = None,
+        path_constraints: Sequence[PathConstraintSpec] | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,
         forward_properties: Sequence[str] = (),

@@ -23,7 +23,7 @@ from taskc.errors import TaskcError, unknown_name
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver, SolverResult
-from taskc.solvers.constraints import OrientationConstraint
+from taskc.solvers.constraints import PathConstraintSpec
 from taskc.stages._motion import (
     declare_motion_properties,
     frame_marker,
@@ -95,6 +95,8 @@ class MoveTo(PropagatingEitherWay):
         marker_ns: Marker namespace (default: the name).
     """
 
+    parallel_safe = True
+
     def __init__(
         self,
         name: str = "move to",
@@ -103,7 +105,7 @@ class MoveTo(PropagatingEitherWay):
         goal: Goal | None = None,
         group: str | None = None,
         ik_frame: IKFrame | str | None = None,
-        path_constraints: Sequence[OrientationConstraint] | None = None,
+        path_constraints: Sequence[PathConstraintSpec] | None = None,
         direction: Direction | str | None = None,
         timeout: float | None = None,
         cost: CostTerm | CostFunction | float | None = None,
@@ -204,7 +206,7 @@ class MoveTo(PropagatingEitherWay):
         if problem:
             raise TaskcError(problem)
         goal = self.require("goal")
-        args = plan_args(self)
+        args = plan_args(self, scene)
         if isinstance(goal, FramePose | PointGoal):
             frame = ik_frame_of(self, robot, group)
             require_frame(scene, frame.link, "ik_frame")
