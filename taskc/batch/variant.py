@@ -55,14 +55,15 @@ def preload(task_path: str | os.PathLike[str]) -> None:
     Called when a worker starts, so that its first variant plans as fast as the
     others; the robot stays cached for the worker's life.
     """
-    from taskc.compiler.robot_names import config_path
+    from taskc.compiler.robot_names import robot_source
     from taskc.errors import TaskcError
     from taskc.robot import load_robot
     from taskc.spec import load_task
 
     try:
         loaded = load_task(task_path)
-        load_robot(config_path(loaded.spec.robot, loaded.directory or "."))
+        base_dir = loaded.directory or "."
+        load_robot(robot_source(loaded.spec.robot, base_dir), base_dir=base_dir)
     except TaskcError:
         return  # each variant reports its own problem
     from taskc.timing.toppra_timing import preload as preload_toppra

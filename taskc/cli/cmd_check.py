@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import echo
+from taskc.cli.common import XacroArgs, echo, xacro_arguments
 from taskc.errors import Diagnostic
 
 
@@ -27,6 +27,7 @@ def check(
         int | None,
         typer.Option("--solution", "-s", help="Check only this solution (0 = the best).", min=0),
     ] = None,
+    xacro_arg: XacroArgs = None,
 ) -> None:
     """Replay solutions against the robot and scene they name: joins, limits, collisions.
 
@@ -35,9 +36,11 @@ def check(
     """
     from taskc.pipeline import TaskError
     from taskc.pipeline import check as check_solutions
+    from taskc.robot.xacro import command_line_xacro_args
 
     try:
-        report = check_solutions(file, solution=solution)
+        with command_line_xacro_args(xacro_arguments(xacro_arg)):
+            report = check_solutions(file, solution=solution)
     except TaskError as error:
         for d in error.diagnostics:
             echo(_location(d), err=True)

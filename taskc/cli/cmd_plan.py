@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from taskc.cli.common import PARAM_HELP, RootOption, echo, parse_params
+from taskc.cli.common import PARAM_HELP, RootOption, XacroArgs, echo, parse_params, xacro_arguments
 
 if TYPE_CHECKING:
     from taskc.pipeline import Interrupts, PlanResult, Task
@@ -147,6 +147,7 @@ def plan(
     view: Annotated[
         bool, typer.Option("--view", help="Open the rerun viewer on plan.rrd when done.")
     ] = False,
+    xacro_arg: XacroArgs = None,
     root: RootOption = None,
     param: Annotated[
         list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
@@ -174,8 +175,9 @@ def plan(
     interrupted by Ctrl-C, 143 by SIGTERM.
     """
     from taskc.pipeline import Interrupts
+    from taskc.robot.xacro import command_line_xacro_args
 
-    with Interrupts() as interrupts:
+    with Interrupts() as interrupts, command_line_xacro_args(xacro_arguments(xacro_arg)):
         try:
             recording = _run(
                 file,

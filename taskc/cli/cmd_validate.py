@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import PARAM_HELP, RootOption, echo, parse_params
+from taskc.cli.common import PARAM_HELP, RootOption, XacroArgs, echo, parse_params, xacro_arguments
 
 
 def validate(
@@ -20,6 +20,7 @@ def validate(
             "--json", help="Print a JSON list of {file, line, column, path, message, severity}."
         ),
     ] = False,
+    xacro_arg: XacroArgs = None,
     root: RootOption = None,
     param: Annotated[
         list[str] | None, typer.Option("--param", "-p", help=PARAM_HELP, show_default=False)
@@ -35,11 +36,13 @@ def validate(
     when every file is valid, 1 otherwise (with --strict, also on a warning).
     """
     from taskc.compiler.validation import validate_task_file
+    from taskc.robot.xacro import command_line_xacro_args
 
     params, origins = parse_params(param)
     diagnostics = []
-    for file in files:
-        diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
+    with command_line_xacro_args(xacro_arguments(xacro_arg)):
+        for file in files:
+            diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
     if strict:
         diagnostics = [replace(d, severity="error") for d in diagnostics]
     errors = [d for d in diagnostics if d.severity == "error"]

@@ -25,6 +25,16 @@ RootOption = Annotated[
 ]
 """The ``--root DIR`` option of the commands that read task files."""
 
+XacroArgs = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--xacro-arg",
+        metavar="NAME=VALUE",
+        help="A value for the robot's xacro:arg NAME (repeat for more).",
+    ),
+]
+"""The ``--xacro-arg`` option of the commands that load robots."""
+
 P = ParamSpec("P")
 R = TypeVar("R")
 
@@ -61,6 +71,24 @@ def guarded(func: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(error.exit_code) from None
 
     return wrapper
+
+
+def xacro_arguments(values: list[str] | None) -> dict[str, str]:
+    """``--xacro-arg NAME=VALUE`` options as a mapping.
+
+    Raises:
+        typer.BadParameter: A value without ``=`` or without a name.
+    """
+    out: dict[str, str] = {}
+    for value in values or []:
+        name, sep, rest = value.partition("=")
+        if not sep or not name.strip():
+            raise typer.BadParameter(
+                f"'{value}' is not NAME=VALUE (e.g. --xacro-arg arm_id=fr3)",
+                param_hint="--xacro-arg",
+            )
+        out[name.strip()] = rest
+    return out
 
 
 PARAM_HELP = (

@@ -18,7 +18,7 @@ from typing import Any
 
 from taskc.compiler import convert
 from taskc.compiler.monitors import MonitorError, generated_value, resolve_monitor
-from taskc.compiler.robot_names import config_path
+from taskc.compiler.robot_names import robot_source
 from taskc.compiler.scene import build_scene, placed_object
 from taskc.compiler.tree import EefGroup, Generated, Inherited, Node, expand
 from taskc.compiler.user_properties import exposed_name
@@ -28,7 +28,7 @@ from taskc.core.stage import Stage
 from taskc.core.task import Task
 from taskc.errors import ConfigError, Diagnostic
 from taskc.spec import registry
-from taskc.spec.planners import MultiPlanner
+from taskc.spec.planners import MultiPlanner, PlannerCommon
 from taskc.spec.properties import INHERITABLE
 from taskc.spec.source import YamlPath
 from taskc.spec.validate import LoadedTask
@@ -59,6 +59,23 @@ class CompiledTask:
         return self.stages[id(node)]
 
 
+def _with_defaults(spec: Any, defaults: dict[str, float]) -> Any:
+    """A planner spec with ``defaults`` for the scaling factors it was not given.
+
+    ``{cartesian: {...}}`` and ``{joint_interpolation: {...}}`` hold them one level down;
+    a ``multi`` planner has none (its parts are named planners with their own).
+    """
+    if isinstance(spec, PlannerCommon):
+        unset = {k: v for k, v in defaults.items() if k not in spec.model_fields_set}
+        return spec.model_copy(update=unset) if unset else spec
+    for name in ("cartesian", "joint_interpolation"):
+        inner = getattr(spec, name, None)
+        if isinstance(inner, PlannerCommon):
+            given = _with_defaults(inner, defaults)
+            return spec if given is inner else spec.model_copy(update={name: given})
+    return spec
+
+
 class Builder:
     """Builds the stages of one task; see :func:`compile_task`."""
 
@@ -67,7 +84,8 @@ class Builder:
 
         self.loaded = loaded
         spec = loaded.spec
-        self.robot = load_robot(config_path(spec.robot, loaded.directory or "."))
+        base_dir = loaded.directory or "."
+        self.robot = load_robot(robot_source(spec.robot, base_dir), base_dir=base_dir)
         q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
         self.start_scene = build_scene(
             self.robot, spec.scene, q, path=("scene",), base_dir=self.base_dir, locate=self.locate
@@ -109,9 +127,22 @@ class Builder:
         from taskc.solvers.factory import solver_from_spec
 
         try:
-            return solver_from_spec(spec, self.solvers)
+            return solver_from_spec(self.robot_defaults(spec), self.solvers)
         except ConfigError as error:
             raise ConfigError([self.locate(path, d.message) for d in error.diagnostics]) from None
+
+    def robot_defaults(self, spec: Any) -> Any:
+        """``spec`` with the robot's default scaling factors where the planner sets none.
+
+        MoveIt takes them from joint_limits.yaml (``default_velocity_scaling_factor``...).
+        """
+        origin = self.robot.origin
+        defaults = {
+            "max_velocity_scaling_factor": origin.velocity_scaling,
+            "max_acceleration_scaling_factor": origin.acceleration_scaling,
+        }
+        defaults = {k: v for k, v in defaults.items() if v != 1.0}
+        return _with_defaults(spec, defaults) if defaults else spec
 
     # -- values ---------------------------------------------------------------------
     def resolve(self, node: Node, value: Any) -> Any:

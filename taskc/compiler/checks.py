@@ -9,12 +9,14 @@ will. Runs on the robot's cached names (:mod:`taskc.compiler.robot_names`).
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Iterable
 from typing import Any
 
 from taskc.compiler.robot_names import RobotNames, robot_names
 from taskc.compiler.tree import Broken, Node, expand
 from taskc.errors import Diagnostic, RobotConfigError, unknown_name
+from taskc.robot.config import RobotSources
 from taskc.spec.geometry import Direction, IkFrameSpec, JointState, Pose
 from taskc.spec.properties import PropertiesSpec
 from taskc.spec.scene import SceneSpec
@@ -387,6 +389,13 @@ def _node_index(task: LoadedTask) -> dict[YamlPath, Node]:
     return index
 
 
+def _parts(path: str) -> YamlPath:
+    """A formatted YAML path (``package_dirs[0]``) as keys and indices."""
+    return tuple(
+        int(index) if index else key for key, index in re.findall(r"([^.\[\]]+)|\[(\d+)\]", path)
+    )
+
+
 def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     """Every robot and scene name of a task; an unknown robot is reported at ``robot:``."""
     try:
@@ -394,8 +403,10 @@ def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     except RobotConfigError as error:
         out = []
         for d in error.diagnostics:
-            if d.line == 0:
-                out.append(task.diagnostic(("robot",), d.message))
+            about_mapping = isinstance(task.spec.robot, RobotSources) and bool(d.path)
+            if d.line == 0 and (not d.file or about_mapping):
+                at = ("robot", *_parts(d.path))
+                out.append(task.diagnostic(at, d.message))
             else:
                 out.append(d)
         return out

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Literal, get_args
 
 from pydantic import AllowInfNan, BaseModel, ConfigDict, Field, Strict, model_validator
 
@@ -38,22 +38,21 @@ class ChainSpec(_Strict):
 
 
 class GroupSpec(_Strict):
-    """A planning group: exactly one of ``chain``, ``joints`` or ``subgroups``."""
+    """A planning group: the union of a chain, joints, links' joints and subgroups (as SRDF)."""
 
     chain: ChainSpec | None = Field(default=None, description="A base-to-tip kinematic chain.")
     joints: list[Str] | None = Field(default=None, description="An explicit list of joints.")
+    links: list[Str] | None = Field(
+        default=None, description="Links whose parent joints the group moves (as MoveIt's)."
+    )
     subgroups: list[Str] | None = Field(
         default=None, description="The union of other groups, e.g. both arms."
     )
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> GroupSpec:
-        given = [k for k in ("chain", "joints", "subgroups") if getattr(self, k) is not None]
-        if len(given) != 1:
-            raise ValueError(
-                "a group needs exactly one of 'chain', 'joints' or 'subgroups'"
-                + (f" (got {', '.join(given)})" if given else "")
-            )
+    def _at_least_one(self) -> GroupSpec:
+        if all(getattr(self, k) is None for k in ("chain", "joints", "links", "subgroups")):
+            raise ValueError("a group needs 'chain', 'joints', 'links' or 'subgroups'")
         return self
 
 
@@ -77,16 +76,78 @@ class ToolFrameSpec(_Strict):
     )
 
 
-class RobotConfig(_Strict):
-    """A robot: a URDF plus the planning semantics MoveIt keeps in its SRDF and configs."""
+SrdfPart = Literal[
+    "groups", "end_effectors", "named_states", "passive_joints", "disabled_collisions"
+]
+SRDF_PARTS: tuple[SrdfPart, ...] = get_args(SrdfPart)
+"""The parts of an SRDF a robot can take (``from_srdf``)."""
 
-    name: Str = Field(description="The robot's name (the file stem for bundled robots).")
-    description: Str = Field(default="", description="One line shown by `taskc robots`.")
-    urdf: FileRef = Field(description="The URDF; package:// mesh paths resolve without ROS.")
-    srdf: FileRef | None = Field(
-        default=None, description="An SRDF whose disable_collisions and passive joints are used."
+
+class RobotSources(_Strict):
+    """Where a robot's files are: a MoveIt config package, or its URDF, SRDF and limits.
+
+    This is also what a task's ``robot:`` mapping holds. Paths are relative to the
+    file that names them.
+    """
+
+    moveit_config: Str | None = Field(
+        default=None,
+        description="A MoveIt config package: config/*.srdf[.xacro], config/*.urdf[.xacro] "
+        "and config/joint_limits.yaml are used unless urdf/srdf/joint_limits name others.",
     )
-    groups: dict[Str, GroupSpec] = Field(description="Planning groups by name.")
+    urdf: FileRef | None = Field(
+        default=None, description="The URDF or .urdf.xacro (required without moveit_config)."
+    )
+    srdf: FileRef | None = Field(
+        default=None,
+        description="An SRDF (or .srdf.xacro): groups, end effectors, group states, virtual "
+        "and passive joints and disabled collisions.",
+    )
+    from_srdf: list[SrdfPart] = Field(
+        default_factory=lambda: list(SRDF_PARTS),
+        description="What is taken from the SRDF (default: all of it).",
+    )
+    joint_limits: Str | None = Field(
+        default=None,
+        description="MoveIt's joint_limits.yaml: velocity and acceleration limits, and its "
+        "scaling factors as the planners' defaults.",
+    )
+    package_dirs: list[Str] = Field(
+        default_factory=list,
+        description="Folders where package://NAME/ and $(find NAME) resolve: a folder NAME "
+        "in them, or one whose package.xml declares NAME.",
+    )
+    xacro_args: dict[Str, Str] = Field(
+        default_factory=dict, description="Values of the xacro files' xacro:arg (NAME: VALUE)."
+    )
+
+    @model_validator(mode="after")
+    def _has_urdf(self) -> RobotSources:
+        if self.urdf is None and self.moveit_config is None:
+            raise ValueError("a robot needs 'moveit_config' or 'urdf'")
+        return self
+
+
+class _Named(_Strict):
+    """The name and description of a robot config (listed first in its keys)."""
+
+    name: Str | None = Field(
+        default=None,
+        description="The robot's name (default: the SRDF's, else the URDF's robot name).",
+    )
+    description: Str = Field(default="", description="One line shown by `taskc robots`.")
+
+
+class RobotConfig(RobotSources, _Named):
+    """A robot: a URDF plus the planning semantics MoveIt keeps in its SRDF and configs.
+
+    Groups, end effectors and named states add to the SRDF's; an entry of the same
+    name replaces the SRDF's.
+    """
+
+    groups: dict[Str, GroupSpec] = Field(
+        default_factory=dict, description="Planning groups by name (in addition to the SRDF's)."
+    )
     end_effectors: dict[Str, EndEffectorSpec] = Field(
         default_factory=dict, description="End effectors by name."
     )
@@ -105,6 +166,20 @@ class RobotConfig(_Strict):
     )
     velocity_limits: dict[Str, Float] = Field(
         default_factory=dict, description="Per joint overrides of the URDF's velocity limits."
+    )
+    default_velocity_scaling_factor: Float = Field(
+        default=1.0,
+        gt=0,
+        le=1,
+        description="The planners' max_velocity_scaling_factor where a task sets none "
+        "(default: joint_limits.yaml's, else 1).",
+    )
+    default_acceleration_scaling_factor: Float = Field(
+        default=1.0,
+        gt=0,
+        le=1,
+        description="The planners' max_acceleration_scaling_factor where a task sets none "
+        "(default: joint_limits.yaml's, else 1).",
     )
     passive_joints: list[Str] = Field(
         default_factory=list,

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from taskc.errors import Diagnostic, RobotConfigError
 from taskc.spec.loader import LoadedDocument
-from taskc.spec.source import SourceMap, YamlPath, format_path
+from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
+
+if TYPE_CHECKING:
+    from taskc.robot.srdf import Place
 
 
 class Reporter:
@@ -16,17 +19,40 @@ class Reporter:
     Attributes:
         path: The config file.
         doc: Its parsed document (set once parsed): the data and the marks of its nodes.
+        origins: Entries that came from another file (SRDF, joint_limits.yaml): their
+            YAML path in the merged config -> where they were written.
         diagnostics: Everything found so far.
     """
 
     def __init__(self, path: Path) -> None:
         self.path = path
         self.doc = LoadedDocument(str(path), None, SourceMap(str(path)))
+        self.origins: dict[YamlPath, Place] = {}
         self.diagnostics: list[Diagnostic] = []
 
+    def origin(self, at: YamlPath) -> Place | None:
+        """Where the entry at ``at`` (or its closest ancestor) came from, if not the config."""
+        for end in range(len(at), 0, -1):
+            prefix = tuple(at[:end])
+            if prefix in self.origins:
+                return self.origins[prefix]
+            if prefix in self.doc.marks.values:
+                return None
+        return None
+
     def error(self, at: YamlPath, message: str) -> None:
-        """Record an error at a YAML path of the config."""
-        mark = self.doc.marks.locate(at, key=True)
+        """Record an error at a YAML path of the config (or the file the entry came from).
+
+        Without a parsed document (a task's inline ``robot:`` mapping) the error has no
+        line (0), so the task file can locate it.
+        """
+        place = self.origin(at)
+        if place is not None:
+            self.diagnostics.append(
+                Diagnostic(str(place.file), place.line, place.column, format_path(at), message)
+            )
+            return
+        mark = self.doc.marks.locate(at, key=True) if self.doc.marks.values else Mark("", 0, 0)
         self.diagnostics.append(
             Diagnostic(str(self.path), mark.line, mark.column, format_path(at), message)
         )

@@ -124,7 +124,7 @@ def _subgroup_joints(
     subgroups = groups[name].subgroups
     if subgroups is None:
         return joints_of.get(name, [])
-    out: list[str] = []
+    out: list[str] = [] if not stack else list(joints_of.get(name, []))
     for k, sub in enumerate(subgroups):
         at: YamlPath = ("groups", name, "subgroups", k)
         if sub not in groups:
@@ -149,23 +149,44 @@ def _moved_links(ctx: Context, joints: list[str]) -> tuple[str, ...]:
     )
 
 
+def _link_joints(ctx: Context, name: str, links: list[str]) -> list[str]:
+    """The active joints whose child links are listed (fixed ones add none; mimic: primary)."""
+    out = []
+    index = ctx.index
+    for k, link in enumerate(links):
+        if link not in ctx.info.links:
+            at: YamlPath = ("groups", name, "links", k)
+            ctx.report.error(at, unknown_name("link", link, ctx.info.links))
+            continue
+        joint = ctx.info.joint_of.get(link)
+        if joint in ctx.mimics:
+            joint = ctx.mimics[joint].primary
+        if joint in index:
+            out.append(joint)
+    return out
+
+
 def build_groups(ctx: Context, passive: tuple[str, ...]) -> dict[str, Group]:
-    """The planning groups: chains, joint lists and unions of subgroups."""
+    """The planning groups: a chain, joints, links' joints and subgroups, united."""
     joints_of: dict[str, list[str]] = {}
     chains: dict[str, tuple[str, str]] = {}
     for name, spec in ctx.config.groups.items():
+        joints: list[str] = []
         if spec.chain is not None:
             found = _chain_joints(ctx, name, spec.chain.base, spec.chain.tip)
             if found is not None:
-                joints_of[name] = found
+                joints += found
                 chains[name] = (spec.chain.base, spec.chain.tip)
-        elif spec.joints is not None:
-            joints_of[name] = _listed_joints(ctx, name, spec.joints)
-            if not joints_of[name] and not spec.joints:
+        if spec.joints is not None:
+            joints += _listed_joints(ctx, name, spec.joints)
+            if not spec.joints and spec.chain is None and not spec.links and not spec.subgroups:
                 ctx.report.error(("groups", name, "joints"), "the group has no joints")
+        if spec.links is not None:
+            joints += _link_joints(ctx, name, spec.links)
+        joints_of[name] = joints
     for name, spec in ctx.config.groups.items():
         if spec.subgroups is not None:
-            joints_of[name] = _subgroup_joints(ctx, name, joints_of, ())
+            joints_of[name] = joints_of[name] + _subgroup_joints(ctx, name, joints_of, ())
     index = ctx.index
     groups: dict[str, Group] = {}
     for name, joints in joints_of.items():
@@ -228,7 +249,8 @@ def _state_ok(ctx: Context, at: YamlPath, group: Group, values: dict[str, float]
         else:
             i = index[joint]
             lo, hi = ctx.model.lowerPositionLimit[i], ctx.model.upperPositionLimit[i]
-            if not lo - 1e-9 <= value <= hi + 1e-9:
+            from_srdf = ctx.report.origin(jat) is not None  # kept as MoveIt keeps it
+            if not from_srdf and not lo - 1e-9 <= value <= hi + 1e-9:
                 ctx.report.error(
                     jat, f"{value} is outside the limits [{lo}, {hi}] of joint '{joint}'"
                 )
@@ -298,8 +320,13 @@ def build_limits(ctx: Context) -> tuple[FloatArray, FloatArray]:
     if missing:
         ctx.report.error(
             ("acceleration_limits",),
-            f"no acceleration limit for {', '.join(missing)}; "
-            "list them or set default_acceleration_limit",
+            f"no acceleration limit for {', '.join(missing)}; list them or set "
+            "default_acceleration_limit"
+            + (
+                " (in joint_limits.yaml: has_acceleration_limits: true and max_acceleration)"
+                if ctx.report.origin(("acceleration_limits",)) is not None
+                else ""
+            ),
         )
     return velocity, acceleration
 

@@ -233,7 +233,7 @@ def test_escape_sequences_in_names_never_reach_the_terminal(tmp_path: Path, comm
 
 
 def test_robot_config_path_stays_inside_the_root(tmp_path: Path) -> None:
-    (tmp_path / "robot.yaml").write_text("name: x\nurdf: /etc/passwd\n")
+    (tmp_path / "robot.yaml").write_text("name: x\nurdf: missing.urdf\n")
     (tmp_path / "pr").mkdir()
     task = tmp_path / "pr" / "task.yaml"
     task.write_text(f"task: t\nrobot: ../robot.yaml\n{STAGES}")
