@@ -497,19 +497,27 @@ def test_compute_ik_reaches_the_generated_pose(panda: RobotModel, planned: Plann
 
 @pytest.mark.slow
 def test_constrained_keeps_the_box_level(panda: RobotModel, planned: Planned) -> None:
-    """The hand moves 0.4 m along y; the held box tilts at most 0.1 rad on the way."""
+    """The hand moves 0.4 m along y; the held box keeps MoveIt's x/y tolerance of 0.1 rad.
+
+    The constraint is MoveIt's, per axis of the rotation vector from the start
+    orientation (``tolerance: [0.1, 0.1, 3.14]``), not a cone: the box's z axis
+    may tilt by up to about 0.14 rad when both axes use their tolerance.
+    """
+    from scipy.spatial.transform import Rotation
+
     document = planned("constrained")
     (solution,) = document.solutions
     (motion,) = motions(solution)
     qs = states(document, motion, start_of(document, solution))
     hand = link_path(panda, document, qs, "panda_hand")
     assert hand[-1].translation - hand[0].translation == pytest.approx([0, 0.4, 0], abs=1e-3)
-    # The box is rotated 90° about x and rigidly held: its z axis is world -y at the start.
-    box_z = np.array([0.0, -1.0, 0.0])
-    in_hand = hand[0].rotation.T @ box_z
+    # The box is rotated 90° about x and rigidly held.
+    box_start = Rotation.from_euler("x", np.pi / 2).as_matrix()
+    in_hand = hand[0].rotation.T @ box_start
     for pose in hand:
-        tilt = np.arccos(np.clip((pose.rotation @ in_hand) @ box_z, -1.0, 1.0))
-        assert tilt <= 0.1 + 1e-3
+        box = pose.rotation @ in_hand
+        error = np.abs(Rotation.from_matrix(box_start.T @ box).as_rotvec())
+        assert error[0] <= 0.1 + 1e-3 and error[1] <= 0.1 + 1e-3
 
 
 def _moveit_error(desired: np.ndarray, current: np.ndarray, parameterization: str) -> np.ndarray:
