@@ -216,7 +216,13 @@ class Task:
                     executor.prefetch()
                 try:
                     root.run_compute()
-                except Preempted:
+                except Preempted:  # stopped inside a step: a preempt, or the deadline
+                    if self._preempt.is_set():
+                        outcome = PlanStatus.PREEMPTED
+                        break
+                    if timeout is not None and time.perf_counter() - t0 >= timeout:
+                        outcome = PlanStatus.TIMED_OUT
+                        break
                     continue
                 for callback in list(self._callbacks):
                     callback(self)
