@@ -11,6 +11,7 @@ same holds for the mean acceleration ``Δv/Δt`` from stored velocities.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -199,6 +200,98 @@ def check_accelerations(
             if source:
                 text += f" (implied by the {source} from t={times[i]:.3g}s)"
             issues.append((float(times[i]), "acceleration_limit", text))
+    return issues
+
+
+def check_derivatives(
+    times: FloatArray,
+    positions: FloatArray,
+    velocities: FloatArray | None,
+    accelerations: FloatArray | None,
+    limits: JointLimits,
+    margin: float,
+    acceleration_slack: float,
+    rounding: float,
+) -> list[Issue]:
+    """Stored velocities and accelerations that do not agree with the positions.
+
+    Velocities: over an interval of length ``Δt`` a motion whose acceleration
+    stays within ``A`` has a mean velocity ``Δq/Δt`` within ``A Δt / 4`` of the
+    mean ``(v_i + v_{i+1}) / 2`` of its end velocities (the extreme is a
+    triangular velocity profile), so a larger difference means the stored
+    velocities are not the motion's. ``A`` is the acceleration limit with the
+    margin, or the interval's stored or velocity-implied acceleration where
+    that is larger (a file over its limits gets a limit finding instead).
+
+    Accelerations: the mean acceleration ``Δv/Δt`` between stored velocities
+    must lie between the two stored accelerations of the interval, widened by
+    ``acceleration_slack`` times the acceleration limit (the acceleration may
+    change inside an interval, so this is a tolerance, not a bound).
+
+    ``rounding`` (rad/s, rad/s²) is added to both tolerances. For each joint
+    only the first interval that disagrees is reported.
+    """
+    issues: list[Issue] = []
+    if len(times) < 2:
+        return issues
+    dt = np.diff(times)[:, None]
+    # The largest acceleration the interval may have: the limit, or more where the
+    # file already breaks it (then that is reported as a limit, not as a mismatch).
+    limit = np.broadcast_to(limits.acceleration * (1.0 + margin), (len(dt), len(limits.names)))
+    if velocities is not None:
+        limit = np.maximum(limit, np.abs(np.diff(velocities, axis=0) / dt))
+    if accelerations is not None:
+        limit = np.maximum(limit, np.maximum(np.abs(accelerations[1:]), np.abs(accelerations[:-1])))
+    if velocities is not None:
+        mean = np.diff(positions, axis=0) / dt
+        ends = 0.5 * (velocities[1:] + velocities[:-1])
+        allowed = limit * dt / 4.0 + rounding
+        issues += _first_disagreement(
+            times,
+            np.abs(mean - ends) - allowed,
+            limits,
+            lambda i, j: (
+                f"velocities of {limits.names[j]} do not match its positions between "
+                f"t={times[i]:.3g}s and t={times[i + 1]:.3g}s: the positions move at "
+                f"{mean[i, j]:.4g} {limits.units[j]}/s on average, the stored velocities "
+                f"average {ends[i, j]:.4g} (tolerance {allowed[i, j]:.3g}: acceleration "
+                f"limit × Δt / 4)"
+            ),
+        )
+    if velocities is not None and accelerations is not None:
+        mean = np.diff(velocities, axis=0) / dt
+        low = np.minimum(accelerations[1:], accelerations[:-1])
+        high = np.maximum(accelerations[1:], accelerations[:-1])
+        slack = acceleration_slack * limit + rounding
+        outside = np.maximum(low - mean, mean - high) - slack
+        issues += _first_disagreement(
+            times,
+            outside,
+            limits,
+            lambda i, j: (
+                f"accelerations of {limits.names[j]} do not match its velocities between "
+                f"t={times[i]:.3g}s and t={times[i + 1]:.3g}s: the velocities change at "
+                f"{mean[i, j]:.4g} {limits.units[j]}/s² on average, the stored accelerations "
+                f"are {accelerations[i, j]:.4g} and {accelerations[i + 1, j]:.4g} "
+                f"(tolerance {slack[i, j]:.3g}: {acceleration_slack:g} × the acceleration limit)"
+            ),
+        )
+    return issues
+
+
+def _first_disagreement(
+    times: FloatArray,
+    excess: FloatArray,
+    limits: JointLimits,
+    text: Callable[[int, int], str],
+) -> list[Issue]:
+    """One issue per joint: the first interval where ``excess`` is positive."""
+    issues: list[Issue] = []
+    for j in range(excess.shape[1]):
+        bad = np.flatnonzero(excess[:, j] > 0.0)
+        if len(bad):
+            i = int(bad[0])
+            issues.append((float(times[i]), "derivatives", text(i, j)))
     return issues
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -14,12 +15,14 @@ from taskc.check.motion import (
     Issue,
     JointLimits,
     check_accelerations,
+    check_derivatives,
     check_positions,
     check_times,
     check_velocities,
     velocity_jumps,
 )
 from taskc.check.report import CheckReport, Finding, SolutionSummary
+from taskc.check.robot_source import load_check_robot
 from taskc.check.scene_changes import apply_change
 from taskc.check.tolerances import CheckOptions
 from taskc.errors import ConfigError, Diagnostic
@@ -30,7 +33,6 @@ from taskc.record.solution_model import (
     SolutionDocument,
     TrajectorySegment,
 )
-from taskc.robot.loader import bundled_robots, load_robot
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.scene.serialize import scene_from_dict
@@ -41,38 +43,6 @@ IntArray = NDArray[np.int64]
 
 def _error(file: str, path: str, message: str) -> ConfigError:
     return ConfigError([Diagnostic(file, 0, 0, path, message)])
-
-
-def load_document_robot(
-    document: SolutionDocument, base_dir: Path, file: str = ""
-) -> tuple[RobotModel, list[str]]:
-    """The robot a file names: its config path if it exists, else the bundled robot.
-
-    Returns:
-        The robot and notes on how it was found.
-
-    Raises:
-        ConfigError: Neither can be loaded, or the config is of another robot.
-    """
-    reference = document.robot
-    notes: list[str] = []
-    if reference.config is not None:
-        config = Path(reference.config).expanduser()
-        config = config if config.is_absolute() else base_dir / config
-        if config.is_file():
-            robot = load_robot(config)
-            if robot.name != reference.name:
-                message = f"the config loads robot '{robot.name}', not '{reference.name}'"
-                raise _error(file, "robot.config", message)
-            return robot, [f"robot config {config}"]
-        if reference.name not in bundled_robots():
-            raise _error(file, "robot.config", f"robot config not found: {config}")
-        notes.append(f"robot config {config} not found; using the bundled '{reference.name}'")
-    if reference.name not in bundled_robots():
-        known = ", ".join(bundled_robots())
-        message = f"'{reference.name}' is not a bundled robot ({known}); give robot.config"
-        raise _error(file, "robot.name", message)
-    return load_robot(reference.name), notes
 
 
 def _joint_units(robot: RobotModel) -> tuple[str, ...]:
@@ -249,6 +219,16 @@ class _Replay:
             issues += check_accelerations(
                 times, positions, velocities, accelerations, limits, opts.limit_margin
             )
+            issues += check_derivatives(
+                times,
+                positions,
+                velocities,
+                accelerations,
+                limits,
+                opts.limit_margin,
+                opts.acceleration_slack,
+                opts.derivative_rounding,
+            )
         end_velocity: FloatArray | None = None
         if velocities is not None:
             entering = np.zeros_like(q)
@@ -283,6 +263,7 @@ def check_document(
     base_dir: str | os.PathLike[str] = ".",
     solution: int | None = None,
     options: CheckOptions | None = None,
+    robot: str | os.PathLike[str] | None = None,
 ) -> CheckReport:
     """Replay the solutions of a document against its robot and start scene.
 
@@ -301,6 +282,10 @@ def check_document(
         base_dir: Where relative paths in the document resolve (robot config, meshes).
         solution: Check only this solution (its index); all by default.
         options: Tolerances (defaults: :class:`CheckOptions`).
+        robot: Check against this robot (a bundled name or a config path)
+            instead of the one the document names. Without it, a report
+            warning says when the document's robot config differs from the
+            bundled robot of its name.
 
     Returns:
         The report: a summary per solution and every finding.
@@ -316,21 +301,40 @@ def check_document(
         message = f"solution {solution} does not exist; the file has {count} ({known})"
         raise _error(file, "solutions", message)
     folder = Path(base_dir)
-    robot, notes = load_document_robot(document, folder, file)
-    replay = _Replay(document, robot, folder, file, opts)
-    report = CheckReport(file, document.task, robot.name, notes=notes)
+    chosen_robot = robot if robot is None or isinstance(robot, str) else Path(robot)
+    model, notes, warnings = load_check_robot(document, folder, file, chosen_robot)
+    replay = _Replay(document, model, folder, file, opts)
+    report = CheckReport(file, document.task, model.name, notes=notes, warnings=warnings)
     chosen = range(count) if solution is None else [solution]
+    out_of_order = _first_out_of_order(document, chosen)
     for i in chosen:
         summary, findings = replay.run(i, document.solutions[i])
+        if out_of_order is not None and out_of_order.solution == i:
+            findings.insert(0, out_of_order)
+            summary = replace(summary, findings=summary.findings + 1)
         report.solutions.append(summary)
         report.findings.extend(findings)
     return report
+
+
+def _first_out_of_order(document: SolutionDocument, chosen: Iterable[int]) -> Finding | None:
+    """The first chosen solution whose cost is below its predecessor's (best first)."""
+    costs = [s.cost for s in document.solutions]
+    for i in chosen:
+        if i > 0 and costs[i] < costs[i - 1]:
+            message = (
+                f"solutions are not sorted by cost: solution {i} has cost {costs[i]:.6g}, "
+                f"lower than solution {i - 1}'s {costs[i - 1]:.6g} (the best must come first)"
+            )
+            return Finding(i, None, "", None, "order", message)
+    return None
 
 
 def check_solution_file(
     path: str | os.PathLike[str],
     solution: int | None = None,
     options: CheckOptions | None = None,
+    robot: str | os.PathLike[str] | None = None,
 ) -> CheckReport:
     """Read a solution file and check it (:func:`check_document`).
 
@@ -342,5 +346,5 @@ def check_solution_file(
     document = read_solution_file(file)
     base_dir = Path(file).resolve().parent
     return check_document(
-        document, file=file, base_dir=base_dir, solution=solution, options=options
+        document, file=file, base_dir=base_dir, solution=solution, options=options, robot=robot
     )

@@ -11,10 +11,12 @@ FindingKind = Literal[
     "position_limit",
     "velocity_limit",
     "acceleration_limit",
+    "derivatives",
     "collision",
     "scene_change",
     "attached_object",
     "duration",
+    "order",
 ]
 """What a finding is about."""
 
@@ -105,6 +107,8 @@ class CheckReport:
         solutions: One summary per checked solution.
         findings: Every finding, by solution, then segment, then time.
         notes: Remarks that are not findings (e.g. which robot config was used).
+        warnings: Reasons to distrust the result that are not findings (e.g.
+            the file's robot config differs from the bundled robot).
     """
 
     file: str
@@ -113,6 +117,7 @@ class CheckReport:
     solutions: list[SolutionSummary] = field(default_factory=list)
     findings: list[Finding] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
     @property
     def ok(self) -> bool:
@@ -132,6 +137,7 @@ class CheckReport:
         """The report as text lines: a summary per solution, each followed by its findings."""
         out = [f"{self.file or '<document>'}: task '{self.task}' on robot '{self.robot}'"]
         out += [f"note: {note}" for note in self.notes]
+        out += [f"warning: {warning}" for warning in self.warnings]
         if not self.solutions:
             out.append("no solutions to check")
         for summary in self.solutions:

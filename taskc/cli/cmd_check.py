@@ -27,6 +27,15 @@ def check(
         int | None,
         typer.Option("--solution", "-s", help="Check only this solution (0 = the best).", min=0),
     ] = None,
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            "--robot",
+            help="Check against this robot (a bundled name or a config .yaml) instead of "
+            "the one the file names.",
+            metavar="NAME|CONFIG",
+        ),
+    ] = None,
 ) -> None:
     """Replay solutions against the robot and scene they name: joins, limits, collisions.
 
@@ -37,7 +46,7 @@ def check(
     from taskc.pipeline import check as check_solutions
 
     try:
-        report = check_solutions(file, solution=solution)
+        report = check_solutions(file, solution=solution, robot=robot)
     except TaskError as error:
         for d in error.diagnostics:
             echo(_location(d), err=True)

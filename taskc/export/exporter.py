@@ -40,7 +40,7 @@ def _end_effectors(
     document: SolutionDocument, base_dir: Path
 ) -> tuple[dict[str, frozenset[str]] | None, list[str]]:
     """The robot's end effectors with their groups' joints, found as ``taskc check`` finds it."""
-    from taskc.check.replay import load_document_robot
+    from taskc.check.robot_source import load_document_robot
 
     try:
         robot, _ = load_document_robot(document, base_dir)

@@ -14,13 +14,18 @@ if TYPE_CHECKING:
 
 
 def check(
-    target: str | os.PathLike[str] | PlanResult, *, solution: int | None = None
+    target: str | os.PathLike[str] | PlanResult,
+    *,
+    solution: int | None = None,
+    robot: str | os.PathLike[str] | None = None,
 ) -> CheckReport:
     """Check solutions independently: joins, limits, collisions, scene changes.
 
     Args:
         target: A solution file (``taskc.solution/1``), or a :class:`taskc.PlanResult`.
         solution: Check only this solution (0 = the best); all by default.
+        robot: Check against this robot (a bundled name or a config path)
+            instead of the one the file names (``taskc check --robot``).
 
     Returns:
         The report: ``report.valid``, ``report.findings``, and ``report.lines()``
@@ -42,8 +47,8 @@ def check(
                 reference = robot_reference(target.compiled.robot, os.getcwd())
                 document = document.model_copy(update={"robot": reference})
                 folder = os.getcwd()
-            return check_document(document, base_dir=folder, solution=solution)
-        return check_solution_file(target, solution)
+            return check_document(document, base_dir=folder, solution=solution, robot=robot)
+        return check_solution_file(target, solution, robot=robot)
     except TaskcError as error:
         raise TaskError.of(
             error, "" if isinstance(target, PlanResult) else os.fspath(target)

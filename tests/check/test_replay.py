@@ -166,7 +166,9 @@ def test_a_solution_that_does_not_end_at_rest_is_found(panda):
     data, segments = corrupted(build.simple_move(panda))
     segments[0]["points"][-1]["velocities"][0] = 0.2
     report = check(data)
-    assert texts(report) == [
+    # The stored end velocity also disagrees with the positions.
+    assert [f.kind for f in report.findings] == ["derivatives", "continuity"]
+    assert texts(report)[1:] == [
         "solution 0: velocity of panda_joint1 jumps from 0.2 to 0 rad/s at the end of the "
         "solution (it must end at rest)"
     ]
