@@ -179,9 +179,53 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
         chunks = reader.stream().to_chunks()
     except (RuntimeError, ValueError) as exc:
         raise _error(file, f"cannot read the recording: {exc}") from None
+    try:
+        _read_chunks(chunks, summary, frames, stage_rows, attempts, solution_info)
+        summary.timelines = {name: len(values) for name, values in sorted(frames.items())}
+        summary.stages = [counts for _, counts in sorted(stage_rows, key=lambda r: r[0])]
+        for attempt in sorted(attempts, key=lambda a: a.index):
+            summary.attempts.setdefault(attempt.stage, []).append(attempt)
+        ordered = sorted(solution_info.values(), key=lambda s: int(s["timeline"].split("_")[-1]))
+        summary.solutions = [
+            SolutionTimeline(s["timeline"], s.get("cost"), int(s["frames"])) for s in ordered
+        ]
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError) as exc:
+        # Another application's data under taskc's names, or a damaged file.
+        what = f"{type(exc).__name__}: {exc}"[:200]
+        raise _error(file, f"not a taskc plan recording (unexpected content: {what})") from None
+    except (RuntimeError, OSError) as exc:
+        raise _error(file, f"cannot read the recording: {exc}") from None
+    return summary
+
+
+def _columns(batch: Any) -> dict[str, list[Any]]:
+    """A record batch as lists, times and durations as integers (nanoseconds).
+
+    ``to_pydict`` would turn nanosecond timestamps into ``datetime`` objects and
+    fail on values those cannot hold (another application's time timeline).
+    """
+    import pyarrow as pa  # type: ignore[import-untyped]
+
+    out: dict[str, list[Any]] = {}
+    for name, column in zip(batch.schema.names, batch.columns, strict=True):
+        if pa.types.is_temporal(column.type):
+            column = column.cast(pa.int64())
+        out[name] = column.to_pylist()
+    return out
+
+
+def _read_chunks(
+    chunks: Any,
+    summary: RecordingSummary,
+    frames: dict[str, set[int]],
+    stage_rows: list[tuple[int, StageCounts]],
+    attempts: list[Attempt],
+    solution_info: dict[str, dict[str, Any]],
+) -> None:
+    """Collect what the chunks hold into ``summary`` and the other accumulators."""
     for chunk in chunks:
         entity = chunk.entity_path
-        data = chunk.to_record_batch().to_pydict()
+        data = _columns(chunk.to_record_batch())
         if chunk.num_rows:
             summary.entity_paths.add(entity)
         for timeline in chunk.timeline_names:
@@ -236,12 +280,3 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
                         text=line,
                     )
                 )
-    summary.timelines = {name: len(values) for name, values in sorted(frames.items())}
-    summary.stages = [counts for _, counts in sorted(stage_rows, key=lambda r: r[0])]
-    for attempt in sorted(attempts, key=lambda a: a.index):
-        summary.attempts.setdefault(attempt.stage, []).append(attempt)
-    ordered = sorted(solution_info.values(), key=lambda s: int(s["timeline"].split("_")[-1]))
-    summary.solutions = [
-        SolutionTimeline(s["timeline"], s.get("cost"), int(s["frames"])) for s in ordered
-    ]
-    return summary
