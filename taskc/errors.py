@@ -37,10 +37,15 @@ class Diagnostic:
     severity: Severity = "error"
 
     def __str__(self) -> str:
-        """``FILE:LINE:COL: error: PATH: MESSAGE`` on one line, control characters escaped."""
-        where = f"{self.file}:{self.line}:{self.column}"
+        """``FILE:LINE:COL: error: PATH: MESSAGE`` on one line, control characters escaped.
+
+        Without a line (not a place in a file: a whole file, a command-line
+        argument) it is ``FILE: error: ...``, or ``error: ...`` without a file.
+        """
+        where = f"{self.file}:{self.line}:{self.column}" if self.line else self.file
         path = f"{self.path}: " if self.path else ""
-        return printable(f"{where}: {self.severity}: {path}{self.message}")
+        head = f"{where}: " if where else ""
+        return printable(f"{head}{self.severity}: {path}{self.message}")
 
     def to_dict(self) -> dict[str, object]:
         """The JSON form used by ``taskc validate --json``."""

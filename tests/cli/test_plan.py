@@ -387,3 +387,15 @@ def test_sigint_in_process_preempts_and_writes_what_was_found(
     document = read_solution_file(tmp_path / "out" / "solution.json")
     assert 1 <= len(document.solutions) < 20
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # restored
+
+
+@pytest.mark.parametrize("name", ["plan.rrd", "solution.json"])
+def test_an_output_that_is_a_directory_is_refused_before_planning(tmp_path: Path, name: str):
+    (tmp_path / name).mkdir()
+    result = plan(TINY, "--out", tmp_path)
+    assert result.exit_code == 1, result.output
+    assert result.stderr == (
+        f"error: --out: '{tmp_path / name}' is a directory; remove it or choose another --out; "
+        "nothing planned\n"
+    )
+    assert (tmp_path / name).is_dir()

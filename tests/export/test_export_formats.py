@@ -188,7 +188,7 @@ def test_unreadable_files(tmp_path: Path) -> None:
     missing = tmp_path / "missing.json"
     result = taskc("export", missing, "--format", "csv", "--out", tmp_path / "x.csv")
     assert result.returncode == 1
-    assert result.stderr.strip() == f"{missing}:0:0: error: file not found"
+    assert result.stderr.strip() == f"{missing}: error: file not found"
     broken = tmp_path / "broken.json"
     broken.write_text('{"format": "taskc.solution/1",\n "task": }\n')
     result = taskc("export", broken, "--format", "ros2", "--out", tmp_path / "r")

@@ -224,6 +224,6 @@ def test_unknown_bundled_robot() -> None:
     with pytest.raises(RobotConfigError) as info:
         load_robot("pandaa")
     assert str(info.value) == (
-        "pandaa:0:0: error: unknown robot 'pandaa' (did you mean 'panda'?); "
+        "pandaa: error: unknown robot 'pandaa' (did you mean 'panda'?); "
         "give a bundled robot's name or a path to a config .yaml"
     )

@@ -159,7 +159,7 @@ def test_file_over_16_mb_is_refused_quickly(tmp_path: Path) -> None:
         stream.write((HEAD + STAGES).encode())
         stream.truncate(16 * 1024 * 1024 + 1)
     assert invalid(taskc("validate", task)) == [
-        f"{task}:0:0: error: '{task}' is too large (16.8 MB; at most 16 MB are read)"
+        f"{task}: error: '{task}' is too large (16.8 MB; at most 16 MB are read)"
     ]
 
 
