@@ -17,12 +17,19 @@ from taskc.spec.validate import (
 
 
 def all_checks() -> list[Check]:
-    """The spec layer's registered checks, then the robot, monitor and interface checks."""
+    """The spec layer's registered checks, then the robot, mesh, monitor and interface checks."""
     from taskc.compiler.checks import check_robot_names
     from taskc.compiler.interfaces import check_interfaces
+    from taskc.compiler.mesh_files import check_mesh_files
     from taskc.compiler.monitors import check_monitors
 
-    return [*registered_checks(), check_robot_names, check_monitors, check_interfaces]
+    return [
+        *registered_checks(),
+        check_robot_names,
+        check_mesh_files,
+        check_monitors,
+        check_interfaces,
+    ]
 
 
 def validate_task_file(

@@ -10,27 +10,9 @@ from ompl import base as ob
 from ompl import geometric as og
 
 from taskc.errors import TaskcError, unknown_name
+from taskc.spec.ompl_names import MOVEIT_SUFFIX, PLANNER_NAMES
 
 PlannerParam = float | int | bool | str
-
-#: Geometric planners the OMPL 2.0 Python bindings expose (checked by the tests
-#: against ``ompl.geometric``), so task files can be validated without planning.
-PLANNER_NAMES: tuple[str, ...] = (
-    "AORRTC",
-    "BFMT",
-    "BITstar",
-    "BKPIECE1",
-    "FMT",
-    "InformedRRTstar",
-    "KPIECE1",
-    "LBKPIECE1",
-    "PRM",
-    "PRMstar",
-    "RRT",
-    "RRTConnect",
-    "RRTstar",
-    "SORRTstar",
-)
 
 #: Planners that stop at their first exact solution; the others optimize the
 #: path until the timeout, so their result depends on the time budget.
@@ -42,7 +24,6 @@ FIRST_SOLUTION_PLANNERS: frozenset[str] = frozenset(
 #: its roadmap in a background thread.
 THREADED_PLANNERS: frozenset[str] = frozenset({"PRM", "PRMstar"})
 
-_MOVEIT_SUFFIX = "kConfigDefault"
 _NOT_PARAMS = frozenset({"setup", "setName", "setProblemDefinition"})
 
 
@@ -57,7 +38,7 @@ def canonical_planner_name(name: str) -> str:
         PlannerConfigError: ``name`` is not a planner of the bindings; the message
             names the closest match or lists the valid names.
     """
-    base = name.removesuffix(_MOVEIT_SUFFIX)
+    base = name.removesuffix(MOVEIT_SUFFIX)
     if base in PLANNER_NAMES and hasattr(og, base):
         return base
     raise PlannerConfigError(_unknown("planner", name, available_planners()))

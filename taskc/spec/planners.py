@@ -7,6 +7,7 @@ from typing import Annotated, Any
 
 from pydantic import Field, field_validator
 
+from taskc.errors import unknown_name
 from taskc.spec.fields import (
     Bool,
     Fraction,
@@ -21,6 +22,7 @@ from taskc.spec.fields import (
     spec_error,
     tag,
 )
+from taskc.spec.ompl_names import MOVEIT_SUFFIX, PLANNER_NAMES
 
 OMPL_DEFAULT = "RRTConnect"
 """The OMPL planner taskc uses when none is named."""
@@ -77,6 +79,8 @@ class OmplPlanner(PlannerCommon):
     def _identifier(cls, value: str) -> str:
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", value):
             raise spec_error(f"'{value}' is not an OMPL planner name (e.g. {OMPL_DEFAULT})")
+        if value.removesuffix(MOVEIT_SUFFIX) not in PLANNER_NAMES:
+            raise spec_error(unknown_name("planner", value, PLANNER_NAMES))
         return value
 
 
