@@ -120,19 +120,31 @@ def read_solution_file(path: str | os.PathLike[str]) -> SolutionDocument:
             line and column), or does not follow ``taskc.solution/1`` (each
             problem with its JSON path).
     """
+    from taskc.spec.files import FileMissing, read_bytes
+
     file = os.fspath(path)
     try:
-        text = Path(file).read_text(encoding="utf-8")
-    except FileNotFoundError:
+        text = read_bytes(file, MAX_SOLUTION_FILE_BYTES).decode("utf-8")
+    except FileMissing:
         raise ConfigError([Diagnostic(file, 0, 0, "", "file not found")]) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError([Diagnostic(file, 0, 0, "", f"cannot read the file: {exc}")]) from None
+    except OSError as exc:  # a directory, FIFO or device; too large; unreadable
+        raise ConfigError([Diagnostic(file, 0, 0, "", f"the file {exc}")]) from None
+    except UnicodeDecodeError as exc:
+        message = f"cannot read the file: not UTF-8 text ({exc.reason} at byte {exc.start})"
+        raise ConfigError([Diagnostic(file, 0, 0, "", message)]) from None
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         message = f"invalid JSON: {exc.msg}"
         raise ConfigError([Diagnostic(file, exc.lineno, exc.colno, "", message)]) from None
+    except RecursionError:
+        message = "invalid JSON: nested too deeply"
+        raise ConfigError([Diagnostic(file, 0, 0, "", message)]) from None
     return parse_solution(data, file)
+
+
+MAX_SOLUTION_FILE_BYTES = 256 * 1024 * 1024
+"""Largest solution file read (256 MB): many long, densely sampled solutions fit."""
 
 
 _FLAT_LIST = re.compile(r"\[[^\[\]{}]*\]")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import tempfile
 from pathlib import Path
 from typing import Any
@@ -124,3 +125,18 @@ def test_taskc_check_on_a_truncated_file_is_an_error_not_a_traceback(pick_data, 
     assert isinstance(result.exception, SystemExit) and result.exit_code == 1
     assert result.stderr.splitlines()[-1] == f"{path}: not checked: the file is invalid"
     assert "internal error" not in result.stderr
+
+
+def test_a_fifo_a_directory_and_deep_nesting_are_errors(tmp_path):
+    os.mkfifo(tmp_path / "pipe.json")
+    (tmp_path / "dir.json").mkdir()
+    (tmp_path / "deep.json").write_text("[" * 100_000)
+    expected = {
+        "pipe.json": "the file is a FIFO (named pipe), not a file",
+        "dir.json": "the file is a directory, not a file",
+        "deep.json": "invalid JSON: nested too deeply",
+    }
+    for name, message in expected.items():
+        with pytest.raises(ConfigError) as error:
+            check_solution_file(tmp_path / name)
+        assert [str(d) for d in error.value.diagnostics] == [f"{tmp_path / name}: error: {message}"]
