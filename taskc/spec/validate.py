@@ -120,7 +120,7 @@ def load_entry_point_plugins() -> list[str]:
         for entry in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
             try:
                 entry.load()
-            except Exception as exc:  # a plugin's own failure must not crash validation
+            except BaseException as exc:  # SystemExit too: a plugin must not decide the run
                 _entry_point_errors.append(
                     f"cannot import the installed stage plugin '{entry.name}' "
                     f"({entry.value}, entry point group '{ENTRY_POINT_GROUP}'): "
@@ -139,7 +139,7 @@ def _load_plugins(data: Any, marks: SourceMap) -> list[Diagnostic]:
             continue  # the schema reports it
         try:
             importlib.import_module(name)
-        except Exception as exc:  # a plugin's own failure must not crash validation
+        except BaseException as exc:  # SystemExit too: a plugin must not decide the run
             mark = marks.locate(("plugins", i))
             found.append(
                 Diagnostic(
@@ -147,7 +147,8 @@ def _load_plugins(data: Any, marks: SourceMap) -> list[Diagnostic]:
                     mark.line,
                     mark.column,
                     format_path(("plugins", i)),
-                    f"cannot import plugin '{name}': {type(exc).__name__}: {exc}",
+                    f"cannot import plugin '{name}': {type(exc).__name__}"
+                    + (f": {exc}" if str(exc) else ""),
                 )
             )
     return found

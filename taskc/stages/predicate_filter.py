@@ -80,9 +80,10 @@ def load_predicate(spec: str) -> Predicate:
         )
     try:
         module = importlib.import_module(module_name)
-    except ImportError as exc:
+    except BaseException as exc:  # SystemExit too: the module's code must not decide the run
         raise ValueError(
-            f"predicate '{spec}': cannot import module '{module_name}': {exc}"
+            f"predicate '{spec}': cannot import module '{module_name}': "
+            f"{type(exc).__name__}: {exc}"
         ) from None
     function = getattr(module, attr, None)
     if function is None:
