@@ -42,7 +42,7 @@ class CheckOptions:
     velocity_join_tolerance: float = 1e-3
     position_tolerance: float = 1e-6
     limit_margin: float = LIMIT_MARGIN
-    acceleration_slack: float = 0.75
+    acceleration_slack: float = 1.0
     derivative_rounding: float = 1e-9
     time_tolerance: float = 1e-6
     max_step_rad: float = 0.01

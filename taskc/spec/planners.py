@@ -80,7 +80,8 @@ class OmplPlanner(PlannerCommon):
         if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_]*", value):
             raise spec_error(f"'{value}' is not an OMPL planner name (e.g. {OMPL_DEFAULT})")
         if value.removesuffix(MOVEIT_SUFFIX) not in PLANNER_NAMES:
-            raise spec_error(unknown_name("planner", value, PLANNER_NAMES))
+            guess = unknown_name("planner", value, PLANNER_NAMES).split("; valid: ")[0]
+            raise spec_error(f"{guess}; valid: {', '.join(PLANNER_NAMES)}")
         return value
 
 

@@ -82,8 +82,7 @@ def load_predicate(spec: str) -> Predicate:
         module = importlib.import_module(module_name)
     except BaseException as exc:  # SystemExit too: the module's code must not decide the run
         raise ValueError(
-            f"predicate '{spec}': cannot import module '{module_name}': "
-            f"{type(exc).__name__}: {exc}"
+            f"predicate '{spec}': cannot import module '{module_name}': {type(exc).__name__}: {exc}"
         ) from None
     function = getattr(module, attr, None)
     if function is None:

@@ -25,7 +25,8 @@ def test_a_misspelled_planner_is_a_located_error_with_the_closest_name():
     diagnostics = validate_file("typo.yaml", text)
     assert [str(d) for d in diagnostics] == [
         f"typo.yaml:{line}:{column}: error: planners.sampling.ompl: "
-        "unknown planner 'RRTConect' (did you mean 'RRTConnect'?)"
+        "unknown planner 'RRTConect' (did you mean 'RRTConnect'?); valid: "
+        + ", ".join(PLANNER_NAMES)
     ]
 
 
