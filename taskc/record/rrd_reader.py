@@ -181,6 +181,7 @@ def read_recording(path: str | os.PathLike[str]) -> RecordingSummary:
         raise _error(file, f"cannot read the recording: {exc}") from None
     try:
         _read_chunks(chunks, summary, frames, stage_rows, attempts, solution_info)
+        summary.complete = summary.complete and footer
         summary.timelines = {name: len(values) for name, values in sorted(frames.items())}
         summary.stages = [counts for _, counts in sorted(stage_rows, key=lambda r: r[0])]
         for attempt in sorted(attempts, key=lambda a: a.index):
@@ -256,8 +257,8 @@ def _read_chunks(
                     kind=str(row.get("kind", "")),
                 )
                 stage_rows.append((int(row.get("order", len(stage_rows))), counts))
-        if footer and any(cell for cell in data.get("recording_end", [])):
-            summary.complete = True
+        if any(cell for cell in data.get("recording_end", [])):
+            summary.complete = True  # with the footer too: checked by read_recording
         for cell in data.get("summary", []):
             for text in _strings(cell):
                 info = json.loads(text)
