@@ -210,7 +210,6 @@ def check_derivatives(
     accelerations: FloatArray | None,
     limits: JointLimits,
     margin: float,
-    acceleration_slack: float,
     rounding: float,
 ) -> list[Issue]:
     """Stored velocities and accelerations that do not agree with the positions.
@@ -223,12 +222,11 @@ def check_derivatives(
     margin, or the interval's stored or velocity-implied acceleration where
     that is larger (a file over its limits gets a limit finding instead).
 
-    Accelerations: the mean acceleration ``Δv/Δt`` between stored velocities
-    must lie between the two stored accelerations of the interval, widened by
-    ``acceleration_slack`` times the acceleration limit (the acceleration may
-    change inside an interval, so this is a tolerance, not a bound).
+    Stored accelerations are not compared: taskc's own are one-sided values at
+    the waypoints of a bang-bang profile, which no tolerance short of the limit
+    itself separates from wrong ones (they are checked against the limits).
 
-    ``rounding`` (rad/s, rad/s²) is added to both tolerances. For each joint
+    ``rounding`` (rad/s) is added to the tolerance. For each joint
     only the first interval that disagrees is reported.
     """
     issues: list[Issue] = []
@@ -256,24 +254,6 @@ def check_derivatives(
                 f"{mean[i, j]:.4g} {limits.units[j]}/s on average, the stored velocities "
                 f"average {ends[i, j]:.4g} (tolerance {allowed[i, j]:.3g}: acceleration "
                 f"limit × Δt / 4)"
-            ),
-        )
-    if velocities is not None and accelerations is not None:
-        mean = np.diff(velocities, axis=0) / dt
-        low = np.minimum(accelerations[1:], accelerations[:-1])
-        high = np.maximum(accelerations[1:], accelerations[:-1])
-        slack = acceleration_slack * limit + rounding
-        outside = np.maximum(low - mean, mean - high) - slack
-        issues += _first_disagreement(
-            times,
-            outside,
-            limits,
-            lambda i, j: (
-                f"accelerations of {limits.names[j]} do not match its velocities between "
-                f"t={times[i]:.3g}s and t={times[i + 1]:.3g}s: the velocities change at "
-                f"{mean[i, j]:.4g} {limits.units[j]}/s² on average, the stored accelerations "
-                f"are {accelerations[i, j]:.4g} and {accelerations[i + 1, j]:.4g} "
-                f"(tolerance {slack[i, j]:.3g}: {acceleration_slack:g} × the acceleration limit)"
             ),
         )
     return issues

@@ -226,7 +226,6 @@ class _Replay:
                 accelerations,
                 limits,
                 opts.limit_margin,
-                opts.acceleration_slack,
                 opts.derivative_rounding,
             )
         end_velocity: FloatArray | None = None

@@ -23,11 +23,8 @@ class CheckOptions:
         limit_margin: Relative margin over the velocity and acceleration
             limits: ``|v| <= limit * (1 + limit_margin)`` (the timing layer's
             own margin).
-        acceleration_slack: How far, as a fraction of a joint's acceleration
-            limit, the mean acceleration ``Δv/Δt`` between two waypoints may
-            lie outside the range of their stored accelerations.
-        derivative_rounding: Absolute slack (rad/s, rad/s²) of the comparison
-            of stored velocities and accelerations with the positions.
+        derivative_rounding: Absolute slack (rad/s) of the comparison of
+            stored velocities with the positions.
         time_tolerance: Largest allowed first time of a motion (s; it must
             start at 0) and mismatch of a solution's ``duration_s``.
         max_step_rad: Largest revolute joint motion between two collision
@@ -42,7 +39,6 @@ class CheckOptions:
     velocity_join_tolerance: float = 1e-3
     position_tolerance: float = 1e-6
     limit_margin: float = LIMIT_MARGIN
-    acceleration_slack: float = 1.0
     derivative_rounding: float = 1e-9
     time_tolerance: float = 1e-6
     max_step_rad: float = 0.01

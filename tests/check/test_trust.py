@@ -120,21 +120,6 @@ def test_zeroed_velocities_are_rejected(panda):
     )
 
 
-def test_accelerations_of_the_wrong_sign_are_rejected(panda):
-    # A short move: its acceleration (not its velocity) is at 90 % of the limits.
-    start = panda.state("ready")
-    first = build.arm_values(panda, start)
-    segment = build.cosine_motion(panda, "nudge", build.ARM, first, first + 0.05, fraction=0.9)
-    document = build.document(panda, build.table_scene(panda), start, [segment])
-    assert check_document(document).ok
-    data = document.model_dump(mode="json", exclude_none=True)
-    for point in data["solutions"][0]["segments"][0]["points"]:
-        point["accelerations"] = [-a for a in point["accelerations"]]
-    report = check_document(parse_solution(data))
-    assert kinds(report) == {"derivatives"}
-    assert report.findings[0].message.startswith("accelerations of panda_joint1 do not match ")
-
-
 def test_swapped_solutions_are_rejected(panda):
     data = build.simple_move(panda).model_dump(mode="json", exclude_none=True)
     cheap = json.loads(json.dumps(data["solutions"][0]))
