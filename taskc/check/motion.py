@@ -11,6 +11,7 @@ same holds for the mean acceleration ``Δv/Δt`` from stored velocities.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -199,6 +200,78 @@ def check_accelerations(
             if source:
                 text += f" (implied by the {source} from t={times[i]:.3g}s)"
             issues.append((float(times[i]), "acceleration_limit", text))
+    return issues
+
+
+def check_derivatives(
+    times: FloatArray,
+    positions: FloatArray,
+    velocities: FloatArray | None,
+    accelerations: FloatArray | None,
+    limits: JointLimits,
+    margin: float,
+    rounding: float,
+) -> list[Issue]:
+    """Stored velocities and accelerations that do not agree with the positions.
+
+    Velocities: over an interval of length ``Δt`` a motion whose acceleration
+    stays within ``A`` has a mean velocity ``Δq/Δt`` within ``A Δt / 4`` of the
+    mean ``(v_i + v_{i+1}) / 2`` of its end velocities (the extreme is a
+    triangular velocity profile), so a larger difference means the stored
+    velocities are not the motion's. ``A`` is the acceleration limit with the
+    margin, or the interval's stored or velocity-implied acceleration where
+    that is larger (a file over its limits gets a limit finding instead).
+
+    Stored accelerations are not compared: taskc's own are one-sided values at
+    the waypoints of a bang-bang profile, which no tolerance short of the limit
+    itself separates from wrong ones (they are checked against the limits).
+
+    ``rounding`` (rad/s) is added to the tolerance. For each joint
+    only the first interval that disagrees is reported.
+    """
+    issues: list[Issue] = []
+    if len(times) < 2:
+        return issues
+    dt = np.diff(times)[:, None]
+    # The largest acceleration the interval may have: the limit, or more where the
+    # file already breaks it (then that is reported as a limit, not as a mismatch).
+    limit = np.broadcast_to(limits.acceleration * (1.0 + margin), (len(dt), len(limits.names)))
+    if velocities is not None:
+        limit = np.maximum(limit, np.abs(np.diff(velocities, axis=0) / dt))
+    if accelerations is not None:
+        limit = np.maximum(limit, np.maximum(np.abs(accelerations[1:]), np.abs(accelerations[:-1])))
+    if velocities is not None:
+        mean = np.diff(positions, axis=0) / dt
+        ends = 0.5 * (velocities[1:] + velocities[:-1])
+        allowed = limit * dt / 4.0 + rounding
+        issues += _first_disagreement(
+            times,
+            np.abs(mean - ends) - allowed,
+            limits,
+            lambda i, j: (
+                f"velocities of {limits.names[j]} do not match its positions between "
+                f"t={times[i]:.3g}s and t={times[i + 1]:.3g}s: the positions move at "
+                f"{mean[i, j]:.4g} {limits.units[j]}/s on average, the stored velocities "
+                f"average {ends[i, j]:.4g} (tolerance {allowed[i, j]:.3g}: acceleration "
+                f"limit × Δt / 4)"
+            ),
+        )
+    return issues
+
+
+def _first_disagreement(
+    times: FloatArray,
+    excess: FloatArray,
+    limits: JointLimits,
+    text: Callable[[int, int], str],
+) -> list[Issue]:
+    """One issue per joint: the first interval where ``excess`` is positive."""
+    issues: list[Issue] = []
+    for j in range(excess.shape[1]):
+        bad = np.flatnonzero(excess[:, j] > 0.0)
+        if len(bad):
+            i = int(bad[0])
+            issues.append((float(times[i]), "derivatives", text(i, j)))
     return issues
 
 

@@ -23,6 +23,8 @@ class CheckOptions:
         limit_margin: Relative margin over the velocity and acceleration
             limits: ``|v| <= limit * (1 + limit_margin)`` (the timing layer's
             own margin).
+        derivative_rounding: Absolute slack (rad/s) of the comparison of
+            stored velocities with the positions.
         time_tolerance: Largest allowed first time of a motion (s; it must
             start at 0) and mismatch of a solution's ``duration_s``.
         max_step_rad: Largest revolute joint motion between two collision
@@ -37,6 +39,7 @@ class CheckOptions:
     velocity_join_tolerance: float = 1e-3
     position_tolerance: float = 1e-6
     limit_margin: float = LIMIT_MARGIN
+    derivative_rounding: float = 1e-9
     time_tolerance: float = 1e-6
     max_step_rad: float = 0.01
     max_step_m: float = 0.001

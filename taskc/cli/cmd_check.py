@@ -28,6 +28,15 @@ def check(
         typer.Option("--solution", "-s", help="Check only this solution (0 = the best).", min=0),
     ] = None,
     xacro_arg: XacroArgs = None,
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            "--robot",
+            help="Check against this robot (a bundled name or a config .yaml) instead of "
+            "the one the file names.",
+            metavar="NAME|CONFIG",
+        ),
+    ] = None,
 ) -> None:
     """Replay solutions against the robot and scene they name: joins, limits, collisions.
 
@@ -40,7 +49,7 @@ def check(
 
     try:
         with command_line_xacro_args(xacro_arguments(xacro_arg)):
-            report = check_solutions(file, solution=solution)
+            report = check_solutions(file, solution=solution, robot=robot)
     except TaskError as error:
         for d in error.diagnostics:
             echo(_location(d), err=True)

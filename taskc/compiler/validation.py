@@ -17,9 +17,10 @@ from taskc.spec.validate import (
 
 
 def all_checks() -> list[Check]:
-    """The spec layer's registered checks, then the robot, monitor and interface checks."""
+    """The spec layer's registered checks, then the robot, mesh, monitor and interface checks."""
     from taskc.compiler.checks import check_robot_names
     from taskc.compiler.interfaces import check_interfaces
+    from taskc.compiler.mesh_files import check_mesh_files
     from taskc.compiler.monitors import check_monitors
     from taskc.compiler.user_properties import check_user_properties
 
@@ -27,6 +28,7 @@ def all_checks() -> list[Check]:
         *registered_checks(),
         check_user_properties,
         check_robot_names,
+        check_mesh_files,
         check_monitors,
         check_interfaces,
     ]
