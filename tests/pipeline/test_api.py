@@ -61,11 +61,6 @@ def test_a_scene_error_is_located(tmp_path: Path) -> None:
     assert d.message.startswith("unknown frame 'nowhere'")
 
 
-@pytest.mark.xfail(
-    reason="the scene is validated with marks only at load (specdefs: #10 item 3); "
-    "a missing mesh is found when compiling, without a place",
-    strict=False,
-)
 def test_a_missing_mesh_is_located_at_load(tmp_path: Path) -> None:
     file = tmp_path / "mesh.yaml"
     file.write_text(
