@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from taskc.robot.ik import solve_ik
 from taskc.scene import PlanningScene
 from taskc.solvers.base import (
     FloatArray,
@@ -27,11 +26,10 @@ from taskc.solvers.base import (
     RandomSource,
     Solver,
     SolverResult,
-    as_generator,
 )
 from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
 from taskc.solvers.finish import failure, finish_path, pair_markers
-from taskc.solvers.frames import resolve_frame
+from taskc.solvers.pose_goal import plan_to_pose_by_ik
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
 from taskc.spec.planners import JointInterpolationParams
 
@@ -39,7 +37,6 @@ from taskc.spec.planners import JointInterpolationParams
 SAME_STATE = 1e-6
 
 #: IK time budget of a pose goal when the request has no time limit (s).
-IK_TIMEOUT_S = 0.1
 
 
 @dataclass(frozen=True)
@@ -141,35 +138,6 @@ class JointInterpolationSolver(Solver):
         rng: RandomSource = None,
     ) -> SolverResult:
         """Solve IK for the pose (seeded by the start state), then interpolate to it."""
-        t0 = time.perf_counter()
-        robot = robot_of(from_scene)
-        idx = np.asarray(robot.group(group).joint_indices)
-        link, link_offset = resolve_frame(from_scene, frame, offset)
-        constraints = bind_constraints(path_constraints, from_scene, idx)
-        limit = self.settings.effective_timeout(timeout_s)
-        ik_timeout = IK_TIMEOUT_S if math.isinf(limit) else limit
-
-        def acceptable(q: FloatArray) -> bool:
-            return from_scene.is_valid(q) and not constraint_problem(constraints, q[idx])
-
-        solutions = solve_ik(
-            robot,
-            group,
-            link,
-            target,
-            offset=link_offset,
-            seed=np.array(from_scene.q, dtype=float),
-            rng=as_generator(rng),
-            is_valid=acceptable,
-            timeout=ik_timeout,
+        return plan_to_pose_by_ik(
+            self, from_scene, frame, offset, target, group, timeout_s, path_constraints, rng
         )
-        if not solutions:
-            return failure(
-                from_scene,
-                group,
-                f"IK failed for the pose target of '{frame}': no collision-free solution "
-                f"within {ik_timeout:g} s",
-                t0,
-            )
-        result = self.plan(from_scene, solutions[0], group, timeout_s, path_constraints, rng=rng)
-        return replace(result, planning_time_s=time.perf_counter() - t0)
