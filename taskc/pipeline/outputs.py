@@ -114,10 +114,10 @@ def _record(
         from taskc.record.rerun_recorder import record_plan
     except ImportError as exc:
         return None, 0.0, [f"note: no recording written ({exc})"]
+    signals = len(interrupts.received)  # the flag decides: any signal from here on interrupts
     with interrupts.deferred():  # the temporary file is always known, so always removed
         target = _temporary(out, RECORDING_FILE)
         temporaries.append(target)
-        signals = len(interrupts.received)
     try:
         with interrupts.abortable():
             if len(interrupts.received) > signals:  # one came while creating the file
@@ -129,6 +129,8 @@ def _record(
                 task=compiled.task,
                 planning_time_s=result.planning_time_s,
             )
+        if len(interrupts.received) > signals:  # one whose KeyboardInterrupt was swallowed
+            raise KeyboardInterrupt
     except KeyboardInterrupt:
         return None, 0.0, ["note: recording interrupted: no plan.rrd written"]
     except Exception as exc:  # the plan is written; a broken recording must not hide it

@@ -110,9 +110,28 @@ def test_ray_gives_the_same_solution_files(local_run: tuple[Path, Any], tmp_path
     pytest.importorskip("ray")
     out, local = local_run
     ray_out = tmp_path / "ray"
-    result = taskc.batch(pick_place_sweep(tmp_path), out=ray_out, jobs=2, ray="auto")
-    assert result.executor == "ray"
-    assert [r["status"] for r in result] == [r["status"] for r in local]
+    # In a child process, as users run it: Ray's threads and gRPC never enter the test process,
+    # whose later forks (worker pools) they would make unsafe.
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            MAIN,
+            "batch",
+            str(pick_place_sweep(tmp_path)),
+            "--out",
+            str(ray_out),
+            "--jobs",
+            "2",
+            "--ray",
+            "auto",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "2 ray workers" in done.stdout
     assert [r["status"] for r in lines(ray_out)] == [r["status"] for r in lines(out)]
     for row in local:
         mine = json.loads((out / row["id"] / "solution.json").read_text())
