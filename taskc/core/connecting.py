@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import islice
 from typing import Any
 
 from taskc.core.context import InitContext
@@ -114,14 +115,11 @@ class Connecting(Stage):
         pair = self._pending.pop()
         self.run_job(Job("pair", (pair.start, pair.end), token=pair))
 
-    def upcoming_jobs(self) -> list[Job]:
-        """One job per pending pair whose states are both ENABLED, best first."""
+    def upcoming_jobs(self, limit: int | None = None) -> list[Job]:
+        """One job per pending pair with both states ENABLED, best first (at most ``limit``)."""
         self._sort()
-        return [
-            Job("pair", (p.start, p.end), token=p)
-            for p in reversed(self._pending)
-            if p.start.enabled and p.end.enabled
-        ]
+        ready = (p for p in reversed(self._pending) if p.start.enabled and p.end.enabled)
+        return [Job("pair", (p.start, p.end), token=p) for p in islice(ready, limit)]
 
     def execute_job(self, job: Job) -> None:
         """Connect the job's pair of states."""

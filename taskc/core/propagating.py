@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from itertools import islice
 from typing import Any
 
 from taskc.core.context import InitContext
@@ -129,12 +130,13 @@ class PropagatingEitherWay(Stage):
             state = ends.pop()
             self.run_job(Job("backward", (state,)))
 
-    def upcoming_jobs(self) -> list[Job]:
-        """One job per ENABLED state waiting in the pull interface, best first."""
+    def upcoming_jobs(self, limit: int | None = None) -> list[Job]:
+        """One job per ENABLED state in the pull interface, best first (at most ``limit``)."""
         jobs: list[Job] = []
         for interface, kind in ((self.starts, "forward"), (self.ends, "backward")):
             if interface is not None:
-                jobs.extend(Job(kind, (s,)) for s in interface if s.enabled)
+                ready = (s for s in interface if s.enabled)
+                jobs.extend(Job(kind, (s,)) for s in islice(ready, limit))
         return jobs
 
     def execute_job(self, job: Job) -> None:

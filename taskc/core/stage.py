@@ -288,8 +288,12 @@ class Stage:
             self.compute_time += time.perf_counter() - t0
 
     # ------------------------------------------------------------------- jobs
-    def upcoming_jobs(self) -> list[Job]:
-        """The jobs later ``compute`` calls will process, best first (parallel-safe stages)."""
+    def upcoming_jobs(self, limit: int | None = None) -> list[Job]:
+        """The jobs later ``compute`` calls will process, best first (parallel-safe stages).
+
+        Args:
+            limit: At most this many (the first ones); None: all.
+        """
         return []
 
     def execute_job(self, job: Job) -> None:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import time
+from collections import Counter
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
@@ -38,6 +39,14 @@ __all__ = ["ProcessExecutor", "default_jobs"]
 _POLL_S = 0.05
 """How often a wait for a result looks at Ctrl-C and the deadline."""
 
+_DEPTH = 2
+"""Jobs a worker holds at most: the one it computes and the next, waiting in its pipe, so
+that it never idles while the scheduler is busy."""
+
+_QUEUED_BYTES = 48 * 1024
+"""A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
+the scheduler's write then never blocks while the worker blocks writing its reply."""
+
 
 def default_jobs() -> int:
     """The number of cores this process may run on."""
@@ -52,7 +61,7 @@ class _Worker:
     process: BaseProcess
     conn: Connection
     known: set[int] = field(default_factory=set)
-    job_id: int | None = None
+    in_flight: list[int] = field(default_factory=list)
     alive: bool = True
 
 
@@ -105,6 +114,8 @@ class ProcessExecutor:
         self._next_id = 0
         self._tokens = WorldTokens()
         self._index: dict[int, int] = {}
+        self._safe: list[Stage] = []
+        self._handed_out: Counter[int] = Counter()  # pending jobs per stage (by id)
         self._deadline: float | None = None
 
     # --------------------------------------------------------------- lifecycle
@@ -125,7 +136,9 @@ class ProcessExecutor:
         task = self.task
         if not task._initialized:
             task.init()
-        self._index = {id(s): i for i, s in enumerate(task.root.iter_stages())}
+        stages = list(task.root.iter_stages())
+        self._index = {id(s): i for i, s in enumerate(stages)}
+        self._safe = [s for s in stages if s.parallel_safe]
         context = multiprocessing.get_context("fork")
         for _ in range(self.num_workers):
             ours, theirs = context.Pipe(duplex=True)
@@ -160,6 +173,7 @@ class ProcessExecutor:
         self.jobs_wasted += sum(1 for p in self._pending.values() if p.reply is not None)
         self._workers = []
         self._pending.clear()
+        self._handed_out.clear()
         self._by_id.clear()
         self._urgent.clear()
 
@@ -200,7 +214,7 @@ class ProcessExecutor:
                 stage.execute_job(job)
                 return
             pending = _Pending(stage, job, None)
-            self._pending[key] = pending
+            self._add(key, pending)
             self._urgent.append((key, pending))
             self._fill()
         while pending.reply is None and not pending.failed:
@@ -211,6 +225,7 @@ class ProcessExecutor:
             self._collect(block=True)
             self._fill()
         del self._pending[key]
+        self._handed_out[id(stage)] -= 1
         self._consumed[key] = job
         if pending.failed or pending.reply is None:
             self.jobs_local += 1
@@ -227,91 +242,119 @@ class ProcessExecutor:
         if self._deadline is not None and time.perf_counter() >= self._deadline:
             raise Preempted
 
-    def _idle(self) -> list[_Worker]:
-        return [w for w in self._workers if w.alive and w.job_id is None]
+    def _add(self, key: Any, pending: _Pending) -> None:
+        self._pending[key] = pending
+        self._handed_out[id(pending.stage)] += 1
 
-    def _submit(self, worker: _Worker, pending: _Pending, key: Any) -> None:
-        """Send ``pending``'s job to ``worker``; on failure it is marked to be computed here."""
+    def _least_busy(self) -> _Worker | None:
+        """The live worker with the fewest jobs, if it can take one more."""
+        free = [w for w in self._workers if w.alive and len(w.in_flight) < _DEPTH]
+        return min(free, key=lambda w: len(w.in_flight)) if free else None
+
+    def _submit(self, worker: _Worker, pending: _Pending, key: Any) -> bool:
+        """Send ``pending``'s job to ``worker``; False if it must wait for an idle worker.
+
+        On a failure to send, the job is marked to be computed here (and True returned).
+        """
         job_id = self._next_id
-        self._next_id += 1
         job, stage = pending.job, pending.stage
         inputs = tuple((s.scene, s.properties) for s in job.states)
         message = (job_id, self._index[id(stage)], job.kind, inputs, job.extra)
+        known = set(worker.known)
+        try:
+            data = dump_job(message, self._tokens, known)
+        except Exception:  # unpicklable input: compute it here
+            pending.failed = True
+            return True
+        if worker.in_flight and len(data) > _QUEUED_BYTES:
+            return False
+        self._next_id += 1
         pending.worker = worker
         try:
-            data = dump_job(message, self._tokens, worker.known)
             worker.conn.send_bytes(job_id.to_bytes(8, "little", signed=True) + data)
-        except Exception:  # unpicklable input or a dead worker: compute it here
+        except Exception:  # a dead worker: compute it here
             pending.failed = True
             if not worker.process.is_alive():
                 worker.alive = False
-            return
-        worker.job_id = job_id
+            return True
+        worker.known = known
+        worker.in_flight.append(job_id)
         self._by_id[job_id] = (key, pending)
+        return True
 
     def _fill(self) -> None:
-        """Give every idle worker a job: the ones the scheduler waits for, then upcoming ones."""
-        idle = self._idle()
-        while idle and self._urgent:
-            key, pending = self._urgent.pop(0)
-            self._submit(idle.pop(0), pending, key)
-        if not idle:
+        """Top up the workers: first the jobs the scheduler waits for, then upcoming ones."""
+        while self._urgent:
+            worker = self._least_busy()
+            if worker is None:
+                return
+            key, pending = self._urgent[0]
+            if not self._submit(worker, pending, key):
+                return  # too large to queue: it waits for an idle worker
+            self._urgent.pop(0)
+        worker = self._least_busy()
+        if worker is None:
             return
-        for stage, job in self._upcoming():
+        slots = sum(_DEPTH - len(w.in_flight) for w in self._workers if w.alive)
+        for stage, job in self._upcoming(slots):
             key = job.key(stage)
             if key in self._pending or key in self._consumed:
                 continue
-            pending = self._pending[key] = _Pending(stage, job, None)
-            self._submit(idle.pop(0), pending, key)
-            if not idle:
+            pending = _Pending(stage, job, None)
+            if not self._submit(worker, pending, key):
+                return
+            self._add(key, pending)
+            worker = self._least_busy()
+            if worker is None:
                 return
 
-    def _upcoming(self) -> list[tuple[Stage, Job]]:
+    def _upcoming(self, slots: int) -> list[tuple[Stage, Job]]:
         """Upcoming jobs of the parallel-safe stages, in the order the scheduler may reach them.
 
         A serial container lets each child that can compute do one job per
         pass, in order; so the guess is every stage's next job in tree order,
-        then every stage's second job, and so on.
+        then every stage's second job, and so on. Of each stage, only as many as
+        could be new for ``slots`` free places are looked at: its jobs already
+        handed out come first in its list.
         """
         found: list[tuple[tuple[int, int], Stage, Job]] = []
-        for order, stage in enumerate(self.task.root.iter_stages()):
-            if stage.parallel_safe:
-                jobs = stage.upcoming_jobs()
-                found.extend(((rank, order), stage, job) for rank, job in enumerate(jobs))
+        for order, stage in enumerate(self._safe):
+            jobs = stage.upcoming_jobs(self._handed_out[id(stage)] + slots)
+            found.extend(((rank, order), stage, job) for rank, job in enumerate(jobs))
         found.sort(key=lambda item: item[0])
         return [(stage, job) for _, stage, job in found]
 
     def _collect(self, *, block: bool) -> None:
         """Receive the replies that are there (``block``: wait up to one poll interval)."""
-        busy = {w.conn: w for w in self._workers if w.alive and w.job_id is not None}
+        busy = {w.conn: w for w in self._workers if w.alive and w.in_flight}
         if not busy:
             return
-        ready = wait(list(busy), timeout=_POLL_S if block else 0)
-        for conn in ready:
+        for conn in wait(list(busy), timeout=_POLL_S if block else 0):
             worker = busy[conn]  # type: ignore[index]
-            try:
-                job_id, status, payload = worker.conn.recv()
-            except (EOFError, OSError):
-                self._lost(worker)
-                continue
-            worker.job_id = None
-            entry = self._by_id.pop(job_id, None)
-            if entry is None:
-                continue
-            _key, pending = entry
-            if status == "ok":
-                pending.reply = payload
-            else:
-                pending.failed = True
+            while worker.in_flight and worker.conn.poll(0):
+                try:
+                    job_id, status, payload = worker.conn.recv()
+                except (EOFError, OSError):
+                    self._lost(worker)
+                    break
+                worker.in_flight.remove(job_id)
+                entry = self._by_id.pop(job_id, None)
+                if entry is None:
+                    continue
+                _key, pending = entry
+                if status == "ok":
+                    pending.reply = payload
+                else:
+                    pending.failed = True
 
     def _lost(self, worker: _Worker) -> None:
         """A worker died: its job is computed here when the search reaches it."""
         worker.alive = False
-        if worker.job_id is not None:
-            entry = self._by_id.pop(worker.job_id, None)
+        for job_id in worker.in_flight:
+            entry = self._by_id.pop(job_id, None)
             if entry is not None:
                 entry[1].failed = True
-        worker.job_id = None
+        worker.in_flight.clear()
 
 
 def _peak_rss(pid: int | None) -> int | None:

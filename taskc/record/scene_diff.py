@@ -131,6 +131,8 @@ def acm_changes(
         Up to four operations: wildcard allows, wildcard forbids, pair allows,
         pair forbids (each omitted when empty).
     """
+    if before is after:
+        return []
     known = set(names)
     star_allow: list[tuple[str, str]] = []
     star_forbid: list[tuple[str, str]] = []

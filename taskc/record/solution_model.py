@@ -163,14 +163,16 @@ class TrajectorySegment(FileModel):
         v = None if velocities is None else np.asarray(velocities, dtype=float).reshape(q.shape)
         a = None if accelerations is None else np.asarray(accelerations, dtype=float)
         a = None if a is None else a.reshape(q.shape)
+        none = [None] * len(t)
         points = [
-            TrajectoryPoint(
-                t=float(t[i]),
-                positions=_floats(q[i]),
-                velocities=None if v is None else _floats(v[i]),
-                accelerations=None if a is None else _floats(a[i]),
+            TrajectoryPoint(t=ti, positions=qi, velocities=vi, accelerations=ai)
+            for ti, qi, vi, ai in zip(
+                t.tolist(),
+                q.tolist(),
+                none if v is None else v.tolist(),
+                none if a is None else a.tolist(),
+                strict=True,
             )
-            for i in range(len(t))
         ]
         return cls(
             stage=stage,

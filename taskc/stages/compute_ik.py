@@ -273,9 +273,9 @@ class ComputeIK(Wrapper):
             upstream = self._queue.pop(0)
             self.run_job(self._job(upstream))
 
-    def upcoming_jobs(self) -> list[Job]:
-        """One job per queued target, cheapest first."""
-        return [self._job(upstream) for upstream in self._queue]
+    def upcoming_jobs(self, limit: int | None = None) -> list[Job]:
+        """One job per queued target, cheapest first (at most ``limit``)."""
+        return [self._job(upstream) for upstream in self._queue[:limit]]
 
     @staticmethod
     def _job(upstream: Solution) -> Job:
