@@ -132,7 +132,9 @@ def is_complete(out: Path, row: Mapping[str, Any], *, record: bool, retry_errors
         document = json.loads((directory / SOLUTION_FILE).read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return False
-    if not isinstance(document, dict) or document.get("format") != "taskc.solution/1":
+    from taskc.record.solution_model import FORMATS
+
+    if not isinstance(document, dict) or document.get("format") not in FORMATS:
         return False
     if document.get("seed") != row.get("seed"):
         return False

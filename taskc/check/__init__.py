@@ -36,10 +36,17 @@ class _CallableModule(types.ModuleType):
     is imported it is the attribute ``taskc.check``, so calling it must check.
     """
 
-    def __call__(self, target: Any, *, solution: int | None = None) -> CheckReport:
+    def __call__(
+        self,
+        target: Any,
+        *,
+        solution: int | None = None,
+        robot: Any = None,
+        task: Any = None,
+    ) -> CheckReport:
         from taskc.pipeline.verify import check
 
-        return check(target, solution=solution)
+        return check(target, solution=solution, robot=robot, task=task)
 
 
 if not TYPE_CHECKING:

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -21,6 +22,7 @@ from taskc.check.motion import (
     check_velocities,
     velocity_jumps,
 )
+from taskc.check.path_constraints import constraint_issues, constraint_mismatches
 from taskc.check.report import CheckReport, Finding, SolutionSummary
 from taskc.check.robot_source import load_check_robot
 from taskc.check.scene_changes import apply_change
@@ -37,6 +39,9 @@ from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 from taskc.scene.serialize import scene_from_dict
 from taskc.timing.cartesian_speed import link_speeds
+
+if TYPE_CHECKING:
+    from taskc.solvers.constraints import PathConstraintSpec
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -73,8 +78,10 @@ class _Replay:
         base_dir: Path,
         file: str,
         options: CheckOptions,
+        expected: Mapping[str, Sequence[PathConstraintSpec]] | None = None,
     ) -> None:
         self.document = document
+        self.expected = expected
         self.robot = robot
         self.base_dir = base_dir
         self.file = file
@@ -259,15 +266,32 @@ class _Replay:
             end_velocity[idx] = velocities[-1]
         states = np.repeat(q[None], len(times), axis=0)
         states[:, idx] = positions
-        if timed:
-            dense_t, dense_q = densify(times, states, self.max_steps)
-        else:
-            dense_t, dense_q = densify(np.arange(len(times), dtype=float), states, self.max_steps)
-            dense_t = np.interp(dense_t, np.arange(len(times), dtype=float), times)
+        # Each dense state's place along the waypoints (k at waypoint k), then its time.
+        waypoints = np.arange(len(times), dtype=float)
+        dense_s, dense_q = densify(waypoints, states, self.max_steps)
+        dense_t = np.interp(dense_s, waypoints, times)
         issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
+        if segment.path_constraints is not None:
+            issues += constraint_issues(
+                segment.path_constraints, scene.with_state(q), idx, dense_s, dense_t, dense_q
+            )
+        if self.expected is not None:
+            issues += self._against_task(segment, scene.with_state(q), idx, states)
         if segment.cartesian_speed_limit is not None and timed:
             issues += self._speed(segment, states, times)
         return issues, states[-1].copy(), end_velocity
+
+    def _against_task(
+        self, segment: TrajectorySegment, scene: PlanningScene, idx: IntArray, states: FloatArray
+    ) -> list[Issue]:
+        """The segment's recorded constraints against those the task gives its stage."""
+        assert self.expected is not None
+        expected = self.expected.get(segment.stage)
+        if expected is None:
+            return [(None, "path_constraint", f"the task has no stage '{segment.stage}'")]
+        return constraint_mismatches(
+            expected, segment.path_constraints, scene, idx, (states[0], states[-1])
+        )
 
     def _speed(
         self, segment: TrajectorySegment, states: FloatArray, times: FloatArray
@@ -315,6 +339,7 @@ def check_document(
     solution: int | None = None,
     options: CheckOptions | None = None,
     robot: str | os.PathLike[str] | None = None,
+    expected: Mapping[str, Sequence[PathConstraintSpec]] | None = None,
 ) -> CheckReport:
     """Replay the solutions of a document against its robot and start scene.
 
@@ -324,8 +349,9 @@ def check_document(
     velocities and accelerations are within the limits plus the margin;
     velocities are continuous, from rest to rest; the robot, and the objects it
     holds, are collision-free at every waypoint and at interpolated states in
-    between, under the scene changes in file order; stated attach and detach
-    poses match the replayed ones; ``duration_s`` is the sum of the motions.
+    between, under the scene changes in file order; the same states keep the
+    path constraints their segment records; stated attach and detach poses
+    match the replayed ones; ``duration_s`` is the sum of the motions.
 
     Args:
         document: A validated document.
@@ -337,6 +363,10 @@ def check_document(
             instead of the one the document names. Without it, a report
             warning says when the document's robot config differs from the
             bundled robot of its name.
+        expected: The path constraints of every stage of the task the file
+            claims to solve, by stage path (``taskc check --task``): each
+            trajectory segment's records must be its stage's constraints.
+            Without it the records are trusted as they are.
 
     Returns:
         The report: a summary per solution and every finding.
@@ -354,7 +384,7 @@ def check_document(
     folder = Path(base_dir)
     chosen_robot = robot if robot is None or isinstance(robot, str) else Path(robot)
     model, notes, warnings = load_check_robot(document, folder, file, chosen_robot)
-    replay = _Replay(document, model, folder, file, opts)
+    replay = _Replay(document, model, folder, file, opts, expected)
     report = CheckReport(file, document.task, model.name, notes=notes, warnings=warnings)
     chosen = range(count) if solution is None else [solution]
     out_of_order = _first_out_of_order(document, chosen)
@@ -386,16 +416,23 @@ def check_solution_file(
     solution: int | None = None,
     options: CheckOptions | None = None,
     robot: str | os.PathLike[str] | None = None,
+    expected: Mapping[str, Sequence[PathConstraintSpec]] | None = None,
 ) -> CheckReport:
     """Read a solution file and check it (:func:`check_document`).
 
     Raises:
-        ConfigError: The file is missing, not JSON, not ``taskc.solution/1``,
+        ConfigError: The file is missing, not JSON, not ``taskc.solution/2``,
             or cannot be replayed; every diagnostic names the JSON path.
     """
     file = os.fspath(path)
     document = read_solution_file(file)
     base_dir = Path(file).resolve().parent
     return check_document(
-        document, file=file, base_dir=base_dir, solution=solution, options=options, robot=robot
+        document,
+        file=file,
+        base_dir=base_dir,
+        solution=solution,
+        options=options,
+        robot=robot,
+        expected=expected,
     )

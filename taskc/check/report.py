@@ -12,6 +12,7 @@ FindingKind = Literal[
     "velocity_limit",
     "acceleration_limit",
     "cartesian_speed",
+    "path_constraint",
     "derivatives",
     "collision",
     "scene_change",

@@ -21,7 +21,7 @@ def _location(d: Diagnostic) -> str:
 
 def check(
     file: Annotated[
-        Path, typer.Argument(help="A solution file (taskc.solution/1).", show_default=False)
+        Path, typer.Argument(help="A solution file (taskc.solution/2).", show_default=False)
     ],
     solution: Annotated[
         int | None,
@@ -37,6 +37,15 @@ def check(
             metavar="NAME|CONFIG",
         ),
     ] = None,
+    task: Annotated[
+        Path | None,
+        typer.Option(
+            "--task",
+            help="The task file the solutions claim to solve: each motion's recorded path "
+            "constraints must be those the task gives its stage.",
+            metavar="TASK.yaml",
+        ),
+    ] = None,
 ) -> None:
     """Replay solutions against the robot and scene they name: joins, limits, collisions.
 
@@ -49,7 +58,7 @@ def check(
 
     try:
         with command_line_xacro_args(xacro_arguments(xacro_arg)):
-            report = check_solutions(file, solution=solution, robot=robot)
+            report = check_solutions(file, solution=solution, robot=robot, task=task)
     except TaskError as error:
         for d in error.diagnostics:
             echo(_location(d), err=True)

@@ -14,7 +14,7 @@ from taskc.export.exporter import ExportFormat, export_solution
 @guarded
 def export(
     file: Annotated[
-        Path, typer.Argument(help="A solution file (taskc.solution/1).", show_default=False)
+        Path, typer.Argument(help="A solution file (taskc.solution/2).", show_default=False)
     ],
     format: Annotated[
         ExportFormat,

@@ -81,7 +81,7 @@ def export_solution(
     """Export solution ``solution`` of the solution file ``source`` to ``out``.
 
     Args:
-        source: A ``taskc.solution/1`` file.
+        source: A ``taskc.solution/2`` file.
         fmt: The output format.
         out: A folder for ``ros2``, a file for ``csv`` and ``npz``.
         solution: Which solution (0 = the best).

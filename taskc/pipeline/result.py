@@ -142,7 +142,7 @@ class PlanResult:
         task: The task planned.
         status: How planning ended.
         solutions: The solutions, cheapest first (at most ``max_solutions``).
-        document: The content of ``solution.json`` (``taskc.solution/1``).
+        document: The content of ``solution.json`` (``taskc.solution/2``).
         failure: Why nothing was found, as ``taskc plan`` prints it (``""`` when solved).
         seed: The seed planning used.
         signal: The signal that interrupted planning, or None.

@@ -1,1 +1,1 @@
-"""Exporters of planning results: the solution file (``taskc.solution/1``) and recordings."""
+"""Exporters of planning results: the solution file (``taskc.solution/2``) and recordings."""

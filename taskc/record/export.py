@@ -1,4 +1,4 @@
-"""``export_solutions``: a planned task as a ``taskc.solution/1`` document (the solution file).
+"""``export_solutions``: a planned task as a ``taskc.solution/2`` document (the solution file).
 
 Each full solution is flattened into its primitive sub-solutions in time order
 (``Solution.sub_trajectories``). A sub-solution with a trajectory becomes a
@@ -91,7 +91,7 @@ def _timed(trajectory: JointTrajectory, robot: RobotModel, stage: str) -> JointT
             times = times - times[0]
         return replace(trajectory, times=times)
     if trajectory.num_points == 1:
-        return JointTrajectory(trajectory.joint_names, trajectory.positions, np.zeros(1))
+        return replace(trajectory, times=np.zeros(1))
     from taskc.timing import time_parameterize
 
     idx = [robot.joint_index(name) for name in trajectory.joint_names]
@@ -102,7 +102,7 @@ def _timed(trajectory: JointTrajectory, robot: RobotModel, stage: str) -> JointT
         raise TaskcError(
             f"stage '{stage}': its trajectory has no times and cannot be timed: {timing.comment}"
         )
-    return timing.trajectory
+    return replace(timing.trajectory, path_constraints=trajectory.path_constraints)
 
 
 def trajectory_segment(
@@ -148,6 +148,7 @@ def _columns(trajectory: JointTrajectory, keep: Sequence[int]) -> JointTrajector
         pick(trajectory.velocities),
         pick(trajectory.accelerations),
         trajectory.speed_limit,
+        trajectory.path_constraints,
     )
 
 

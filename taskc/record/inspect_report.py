@@ -62,7 +62,7 @@ def inspect_file(path: str | os.PathLike[str], stage: str | None = None) -> list
     """The lines ``taskc inspect`` prints.
 
     Args:
-        path: A recording (``.rrd``) or a solution file (``taskc.solution/1``).
+        path: A recording (``.rrd``) or a solution file (``taskc.solution/2``).
         stage: A stage path (or unique name); None for the whole tree.
 
     Raises:

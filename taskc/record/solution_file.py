@@ -1,4 +1,4 @@
-"""Reading and writing solution files (``taskc.solution/1``), strictly validated.
+"""Reading and writing solution files (``taskc.solution/2``, and /1), strictly validated.
 
 The models live in :mod:`taskc.record.solution_model` and are re-exported here::
 
@@ -23,6 +23,7 @@ from pydantic import ValidationError
 from taskc.errors import ConfigError, Diagnostic
 from taskc.record.solution_model import (
     FORMAT,
+    FORMATS,
     UNION_TAGS,
     PlannedSolution,
     PoseData,
@@ -40,6 +41,7 @@ from taskc.record.solution_model import (
 
 __all__ = [
     "FORMAT",
+    "FORMATS",
     "PlannedSolution",
     "PoseData",
     "RobotReference",
@@ -60,7 +62,7 @@ __all__ = [
 
 _MESSAGES = {
     "missing": "required key is missing",
-    "extra_forbidden": "unknown key (see docs/solution-format.md for the keys of taskc.solution/1)",
+    "extra_forbidden": f"unknown key (see docs/solution-format.md for the keys of {FORMAT})",
 }
 
 
@@ -85,7 +87,7 @@ def _diagnostics(error: ValidationError, file: str) -> list[Diagnostic]:
             path = f"{path}.{at}" if path and not at.startswith("[") else f"{path}{at}"
         message = _MESSAGES.get(item["type"], item["msg"])
         if item["type"] in ("literal_error",) and path == "format":
-            message = f"expected '{FORMAT}'"
+            message = f"expected '{FORMAT}' (or '{FORMATS[0]}')"
         diagnostic = Diagnostic(file, 0, 0, path, message)
         if diagnostic not in found:
             found.append(diagnostic)
@@ -102,9 +104,9 @@ def parse_solution(data: Any, file: str = "") -> SolutionDocument:
         message = f"a solution file holds a JSON object, not {type(data).__name__}"
         raise ConfigError([Diagnostic(file, 0, 0, "", message)])
     tag = data.get("format")
-    if tag != FORMAT:
+    if tag not in FORMATS:
         what = "has no 'format' key" if tag is None else f"has format {tag!r}"
-        message = f"not a taskc solution file: it {what}; expected '{FORMAT}'"
+        message = f"not a taskc solution file: it {what}; expected '{FORMAT}' (or '{FORMATS[0]}')"
         raise ConfigError([Diagnostic(file, 0, 0, "format", message)])
     try:
         return SolutionDocument.model_validate(data)
@@ -117,7 +119,7 @@ def read_solution_file(path: str | os.PathLike[str]) -> SolutionDocument:
 
     Raises:
         ConfigError: The file is missing or unreadable, is not JSON (with its
-            line and column), or does not follow ``taskc.solution/1`` (each
+            line and column), or does not follow ``taskc.solution/2`` or ``/1`` (each
             problem with its JSON path).
     """
     from taskc.spec.files import FileMissing, read_bytes

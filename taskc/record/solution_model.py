@@ -1,4 +1,4 @@
-"""Pydantic models of the solution file ``taskc.solution/1`` (see docs/solution-format.md)."""
+"""Pydantic models of the solution file ``taskc.solution/2`` (see docs/solution-format.md)."""
 
 from __future__ import annotations
 
@@ -23,8 +23,11 @@ from pydantic_core import PydanticCustomError
 
 from taskc.robot.trajectory import JointTrajectory
 
-FORMAT = "taskc.solution/1"
-"""The value of the ``format`` key of every file this module reads and writes."""
+FORMAT = "taskc.solution/2"
+"""The value of the ``format`` key of every file this module writes."""
+
+FORMATS = ("taskc.solution/1", "taskc.solution/2")
+"""The formats it reads: version 2 added ``path_constraints`` to trajectory segments."""
 
 FloatArray = NDArray[np.float64]
 
@@ -116,6 +119,96 @@ class SpeedLimit(FileModel):
     max_speed: Positive = Field(description="The limit, m/s.")
 
 
+NonNegativeVector3 = Annotated[list[NonNegative], Len(3, 3)]
+PositiveVector3 = Annotated[list[Positive], Len(3, 3)]
+
+
+def _unit_quaternion(quat: Sequence[float], at: str) -> None:
+    if not np.linalg.norm(np.asarray(quat, dtype=float)) > 1e-9:
+        raise located_error("a rotation quaternion [x, y, z, w] must not be zero", at=at)
+
+
+class OrientationRecord(FileModel):
+    """MoveIt's orientation constraint with its target fixed: per-axis tolerances on the error."""
+
+    link: Name = Field(
+        description="The robot link, tool frame, attached object or 'object/subframe' whose "
+        "orientation is kept."
+    )
+    quat: Quaternion = Field(description="The target orientation in the world frame, [x, y, z, w].")
+    tolerance: NonNegativeVector3 = Field(
+        description="MoveIt's absolute_x/y/z_axis_tolerance (rad); π or more leaves an axis free."
+    )
+    parameterization: Literal["xyz_euler_angles", "rotation_vector"] = Field(
+        description="How the error R_target⁻¹ R_link is expressed (MoveIt's two)."
+    )
+    weight: NonNegative = Field(default=1.0, description="MoveIt's weight (not used by the check).")
+
+    @model_validator(mode="after")
+    def _rotation(self) -> Self:
+        _unit_quaternion(self.quat, "quat")
+        return self
+
+
+class AxisRecord(FileModel):
+    """An axis of a frame kept within a cone about a world direction (taskc's Python API)."""
+
+    link: Name = Field(description="The frame, as for an orientation constraint.")
+    axis: Vector3 = Field(description="The axis in that frame (a unit vector).")
+    direction: Vector3 = Field(description="The world direction it stays close to (a unit vector).")
+    tolerance: Positive = Field(lt=np.pi, description="The cone's half angle (rad).")
+
+
+class PositionRecord(FileModel):
+    """MoveIt's position constraint: a point on a frame stays inside a box or a sphere."""
+
+    link: Name = Field(description="The frame carrying the point (as for orientation).")
+    target_point_offset: Vector3 = Field(
+        default=[0.0, 0.0, 0.0], description="The point in that frame (m)."
+    )
+    box: PositiveVector3 | None = Field(default=None, description="A box region's full sizes (m).")
+    sphere: Positive | None = Field(default=None, description="A sphere region's radius (m).")
+    xyz: Vector3 = Field(description="The region's centre in the world frame (m).")
+    quat: Quaternion = Field(
+        default=[0.0, 0.0, 0.0, 1.0], description="The box's orientation in the world frame."
+    )
+    weight: NonNegative = Field(default=1.0, description="MoveIt's weight (not used by the check).")
+
+    @model_validator(mode="after")
+    def _region(self) -> Self:
+        if (self.box is None) == (self.sphere is None):
+            raise located_error("give the region as box: [x, y, z] or as sphere: radius", at="box")
+        _unit_quaternion(self.quat, "quat")
+        return self
+
+
+class JointRecord(FileModel):
+    """MoveIt's joint constraint: ``position - tolerance_below <= q <= position + above``."""
+
+    joint: Name = Field(description="The joint.")
+    position: Number = Field(description="The wanted position (rad or m).")
+    tolerance_above: NonNegative = Field(description="Allowed excess above position.")
+    tolerance_below: NonNegative = Field(description="Allowed shortfall below position.")
+    weight: NonNegative = Field(default=1.0, description="MoveIt's weight (not used by the check).")
+
+
+class PathConstraintRecords(FileModel):
+    """The path constraints every state of a motion keeps (MoveIt's kinds), as planned."""
+
+    orientation: list[OrientationRecord] | None = Field(
+        default=None, description="Orientation constraints."
+    )
+    axis: list[AxisRecord] | None = Field(default=None, description="Axis cones.")
+    position: list[PositionRecord] | None = Field(default=None, description="Position regions.")
+    joint: list[JointRecord] | None = Field(default=None, description="Joint ranges.")
+
+    @model_validator(mode="after")
+    def _something(self) -> Self:
+        if not any((self.orientation, self.axis, self.position, self.joint)):
+            raise located_error("give at least one constraint (or leave path_constraints out)")
+        return self
+
+
 class TrajectorySegment(FileModel):
     """A motion of some joints: the sub-trajectory of one stage."""
 
@@ -127,6 +220,11 @@ class TrajectorySegment(FileModel):
     cartesian_speed_limit: SpeedLimit | None = Field(
         default=None,
         description="The link speed limit the motion was timed to keep; the check verifies it.",
+    )
+    path_constraints: PathConstraintRecords | None = Field(
+        default=None,
+        description="The path constraints every state of the motion keeps; the check "
+        "verifies them (absent: none).",
     )
 
     @model_validator(mode="after")
@@ -156,6 +254,7 @@ class TrajectorySegment(FileModel):
         cost: float = 0.0,
         comment: str = "",
         speed_limit: SpeedLimit | None = None,
+        path_constraints: PathConstraintRecords | None = None,
     ) -> TrajectorySegment:
         """From arrays: ``times`` ``(N,)``, the others ``(N, len(joint_names))``."""
         t = np.asarray(times, dtype=float).reshape(-1)
@@ -179,6 +278,7 @@ class TrajectorySegment(FileModel):
             joint_names=list(joint_names),
             points=points,
             cartesian_speed_limit=speed_limit,
+            path_constraints=path_constraints,
         )
 
     @classmethod
@@ -192,6 +292,11 @@ class TrajectorySegment(FileModel):
         """
         if trajectory.times is None:
             raise ValueError(f"stage '{stage}': the trajectory is not time-parameterized")
+        records = None
+        if trajectory.path_constraints:
+            from taskc.record.constraint_records import constraint_records
+
+            records = constraint_records(trajectory.path_constraints)
         return cls.from_arrays(
             stage,
             trajectory.joint_names,
@@ -208,6 +313,7 @@ class TrajectorySegment(FileModel):
                     link=trajectory.speed_limit.link, max_speed=trajectory.speed_limit.max_speed
                 )
             ),
+            path_constraints=records,
         )
 
     @property
@@ -473,8 +579,8 @@ class Statistics(FileModel):
 class SolutionDocument(FileModel):
     """A whole solution file."""
 
-    format: Literal["taskc.solution/1"] = Field(
-        default="taskc.solution/1", description="The format tag."
+    format: Literal["taskc.solution/1", "taskc.solution/2"] = Field(
+        default=FORMAT, description="The format tag (written: the newest)."
     )
     task: Text = Field(description="The task's name.")
     seed: Annotated[int, Strict()] | None = Field(default=None, description="Planning seed.")
@@ -507,6 +613,11 @@ class SolutionDocument(FileModel):
             for j, segment in enumerate(solution.segments):
                 if not isinstance(segment, TrajectorySegment):
                     continue
+                if segment.path_constraints is not None and self.format == FORMATS[0]:
+                    raise located_error(
+                        f"path_constraints need format '{FORMAT}' (this file says '{self.format}')",
+                        at=f"solutions[{i}].segments[{j}].path_constraints",
+                    )
                 for k, joint in enumerate(segment.joint_names):
                     if joint not in known:
                         raise located_error(

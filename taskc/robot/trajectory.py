@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
+
+if TYPE_CHECKING:  # the solvers' constraint values; the robot layer never imports them
+    from taskc.solvers.constraints import PathConstraintSpec
 
 FloatArray = NDArray[np.float64]
 
@@ -31,6 +35,9 @@ class JointTrajectory:
         accelerations: rad/s² (m/s²), shape ``(N, dof)``, or None.
         speed_limit: The link speed limit the timing keeps (MoveIt's
             ``max_cartesian_speed``), or None.
+        path_constraints: The path constraints every state of the motion keeps,
+            each fixed to what it was bound to (no "as at the start" left), as
+            the solver checked them; empty when it had none.
     """
 
     joint_names: tuple[str, ...]
@@ -39,6 +46,7 @@ class JointTrajectory:
     velocities: FloatArray | None = None
     accelerations: FloatArray | None = None
     speed_limit: CartesianSpeedLimit | None = None
+    path_constraints: tuple[PathConstraintSpec, ...] = ()
 
     def __post_init__(self) -> None:
         positions = np.atleast_2d(np.asarray(self.positions, dtype=float))
@@ -83,7 +91,13 @@ class JointTrajectory:
         vel = None if self.velocities is None else -self.velocities[::-1]
         acc = None if self.accelerations is None else self.accelerations[::-1].copy()
         return JointTrajectory(
-            self.joint_names, self.positions[::-1].copy(), times, vel, acc, self.speed_limit
+            self.joint_names,
+            self.positions[::-1].copy(),
+            times,
+            vel,
+            acc,
+            self.speed_limit,
+            self.path_constraints,
         )
 
     def path_length(self, weights: FloatArray | None = None) -> float:

@@ -44,7 +44,7 @@ from taskc.solvers.base import (
     Solver,
     SolverResult,
 )
-from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
+from taskc.solvers.constraints import bind_constraints, constraint_problem
 from taskc.solvers.finish import failure, finish_path, pair_markers
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.reach import reach_weights
@@ -193,7 +193,7 @@ class CartesianSolver(Solver):
             fraction=fraction,
             path_tolerance=tolerance,
             markers=markers,
-            extra=full_state_problem(constraints, idx),
+            constraints=constraints,
         )
 
 

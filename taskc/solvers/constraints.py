@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pinocchio as pin
@@ -156,6 +156,12 @@ class BoundConstraint:
         return np.asarray(self.basis @ (-skew @ J))
 
     @property
+    def resolved(self) -> OrientationConstraint:
+        """The constraint with its direction fixed (as bound), for the solution file."""
+        x, y, z = (float(v) for v in self.direction)
+        return replace(self.spec, direction=(x, y, z))
+
+    @property
     def tightest(self) -> float:
         """The smallest tolerance (rad)."""
         return self.spec.tolerance
@@ -261,6 +267,12 @@ class BoundTolerances:
         self._zone = SHRINK * self.tolerances[self._bounded]
         self._z_tolerance = spec.tolerances[2]
         self._limits = tuple(t + EPSILON for t in spec.tolerances)
+        self._desired = tuple(tuple(float(v) for v in row) for row in desired)
+
+    @property
+    def resolved(self) -> OrientationTolerances:
+        """The constraint with its desired orientation fixed (as bound), for the solution file."""
+        return replace(self.spec, rotation=self._desired)
 
     def rotation(self, q_group: FloatArray) -> FloatArray:
         """The frame's world orientation at ``q_group``."""
@@ -401,6 +413,11 @@ class BoundPosition:
         return bool(np.all(self._excess(self.local(q_group), 1.0) <= 1e-9))
 
     @property
+    def resolved(self) -> PositionRegion:
+        """The constraint as given (nothing depends on the bound state)."""
+        return self.spec
+
+    @property
     def tightest(self) -> float:
         """Position regions do not ask for projection by themselves (rad scale: none)."""
         return math.inf
@@ -498,6 +515,11 @@ class BoundJoint:
         return self._low <= self.value(q_group) <= self._high
 
     @property
+    def resolved(self) -> JointRange:
+        """The constraint as given (nothing depends on the bound state)."""
+        return self.spec
+
+    @property
     def tightest(self) -> float:
         """Joint ranges do not ask for projection by themselves."""
         return math.inf
@@ -566,6 +588,23 @@ def bind_constraints(
         else:
             raise TypeError(f"unsupported path constraint: {spec!r}")
     return out
+
+
+def resolved_constraints(
+    constraints: Sequence[BoundPathConstraint],
+) -> tuple[PathConstraintSpec, ...]:
+    """The bound constraints as specs that no longer depend on a state, duplicates dropped.
+
+    A desired orientation or direction left to "as at the start of the motion"
+    is fixed to the bound one, so the result describes the motion by itself
+    (what the solution file records and ``taskc check`` verifies).
+    """
+    out: list[PathConstraintSpec] = []
+    for c in constraints:
+        spec = c.resolved
+        if spec not in out:
+            out.append(spec)
+    return tuple(out)
 
 
 def constraint_problem(constraints: Sequence[BoundPathConstraint], q_group: FloatArray) -> str:

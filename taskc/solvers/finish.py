@@ -13,6 +13,8 @@ tighter tolerance (twice at most) before giving up.
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 
@@ -27,7 +29,12 @@ from taskc.solvers.base import (
     SolverResult,
     expand_positions,
 )
-from taskc.solvers.dense_check import DenseCheck, StateProblem, check_states, check_trajectory
+from taskc.solvers.constraints import (
+    BoundPathConstraint,
+    full_state_problem,
+    resolved_constraints,
+)
+from taskc.solvers.dense_check import DenseCheck, check_states, check_trajectory
 from taskc.timing import TimingResult, time_parameterize
 from taskc.timing.cartesian_speed import limit_cartesian_speed
 
@@ -56,7 +63,7 @@ def finish_path(
     fraction: float = 1.0,
     path_tolerance: float = PATH_TOLERANCE,
     markers: tuple[SolverMarker, ...] = (),
-    extra: StateProblem | None = None,
+    constraints: Sequence[BoundPathConstraint] = (),
     max_waypoint_step: float = MAX_WAYPOINT_STEP,
 ) -> SolverResult:
     """Time ``path`` (group positions ``(N, dof)``) and re-check it densely in ``scene``.
@@ -73,7 +80,8 @@ def finish_path(
         fraction: The achieved fraction to report.
         path_tolerance: Largest joint deviation of the timed spline from ``path``.
         markers: Markers to report.
-        extra: A further test of every densely checked full state (path constraints).
+        constraints: Path constraints (bound in ``scene``) every densely checked
+            state keeps; the returned trajectory records them.
         max_waypoint_step: Largest joint step (rad or m) between output waypoints.
 
     Returns:
@@ -86,6 +94,7 @@ def finish_path(
     path = np.atleast_2d(np.asarray(path, dtype=float))
     traj = JointTrajectory(spec.joint_names, path)
     start_state = np.array(scene.q, dtype=float)
+    extra = full_state_problem(constraints, idx)
 
     def result(
         ok: bool,
@@ -126,6 +135,7 @@ def finish_path(
             extra=extra,
         )
         if check.ok:
+            timed = with_constraints(timed, constraints)
             return result(success, timed, comment, fraction, markers)
         if polyline is None:
             polyline = check_states(
@@ -141,6 +151,15 @@ def finish_path(
     what = "path" if check is polyline else "time-parameterized trajectory"
     comment = f"dense re-check of the {what} failed: {check.comment}"
     return result(False, None, comment, 0.0, (*markers, *contact_markers(check)))
+
+
+def with_constraints(
+    trajectory: JointTrajectory, constraints: Sequence[BoundPathConstraint]
+) -> JointTrajectory:
+    """``trajectory`` recording the path constraints it was checked against (resolved)."""
+    if not constraints:
+        return trajectory
+    return replace(trajectory, path_constraints=resolved_constraints(constraints))
 
 
 def speed_limited(

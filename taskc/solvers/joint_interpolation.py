@@ -27,7 +27,7 @@ from taskc.solvers.base import (
     Solver,
     SolverResult,
 )
-from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
+from taskc.solvers.constraints import bind_constraints, constraint_problem
 from taskc.solvers.finish import failure, finish_path, pair_markers
 from taskc.solvers.pose_goal import plan_to_pose_by_ik
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
@@ -121,7 +121,7 @@ class JointInterpolationSolver(Solver):
             self.settings,
             t0,
             fraction=1.0,
-            extra=full_state_problem(constraints, idx),
+            constraints=constraints,
             max_waypoint_step=self.settings.max_step,
         )
 

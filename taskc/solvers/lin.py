@@ -43,7 +43,13 @@ from taskc.solvers.constraints import (
     full_state_problem,
 )
 from taskc.solvers.dense_check import check_trajectory
-from taskc.solvers.finish import contact_markers, failure, pair_markers, speed_limited
+from taskc.solvers.finish import (
+    contact_markers,
+    failure,
+    pair_markers,
+    speed_limited,
+    with_constraints,
+)
 from taskc.solvers.frames import resolve_frame
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
 from taskc.solvers.trapezoid import Trapezoid
@@ -253,6 +259,7 @@ class LinSolver(Solver):
             max_link_step=s.max_link_step,
             extra=full_state_problem(constraints, idx),
         )
+        trajectory = with_constraints(trajectory, constraints)
         slower = f", slowed {slowdown:.3g}x for the joint limits" if slowdown > 1.0 else ""
         return SolverResult(
             success=check.ok,

@@ -30,7 +30,13 @@ from taskc.solvers.base import (
 )
 from taskc.solvers.constraints import bind_constraints, constraint_problem, full_state_problem
 from taskc.solvers.dense_check import check_trajectory
-from taskc.solvers.finish import contact_markers, failure, pair_markers, speed_limited
+from taskc.solvers.finish import (
+    contact_markers,
+    failure,
+    pair_markers,
+    speed_limited,
+    with_constraints,
+)
 from taskc.solvers.pose_goal import plan_to_pose_by_ik
 from taskc.solvers.state_checks import full_state, robot_of, state_problem
 from taskc.solvers.trapezoid import Trapezoid, synchronized
@@ -132,6 +138,7 @@ class PtpSolver(Solver):
             max_link_step=self.settings.max_link_step,
             extra=full_state_problem(constraints, idx),
         )
+        trajectory = with_constraints(trajectory, constraints)
         duration = 0.0 if profile is None else profile.duration
         ok = check.ok
         return SolverResult(

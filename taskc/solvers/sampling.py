@@ -57,7 +57,6 @@ from taskc.solvers.constraints import (
     BoundPathConstraint,
     bind_constraints,
     constraint_problem,
-    full_state_problem,
 )
 from taskc.solvers.dense_check import bisection_order
 from taskc.solvers.finish import failure, finish_path, pair_markers
@@ -299,7 +298,6 @@ class OmplSolver(Solver):
         valid = _validity(planning_scene, idx, constraints)
         batch = _batch_validity(planning_scene, idx, constraints)
         projection = _projection(constraints) if _projects(s, constraints) else None
-        extra = full_state_problem(constraints, idx)
         weights = reach_weights(scene)[idx]
         own_simplifier = s.simplify and s.simplifier == "taskc"
 
@@ -351,7 +349,9 @@ class OmplSolver(Solver):
                     attempts=s.shortcut_attempts,
                     time_budget_s=s.simplify_timeout_s,
                 )
-            result = finish_path(scene, group, path, s, t0, comment=note, fraction=1.0, extra=extra)
+            result = finish_path(
+                scene, group, path, s, t0, comment=note, fraction=1.0, constraints=constraints
+            )
             if not result.success:
                 last_failure = result.comment
                 if replans < MAX_REPLANS and time.perf_counter() < deadline:

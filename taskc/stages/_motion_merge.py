@@ -17,7 +17,7 @@ from taskc.solvers.constraints import (
     full_state_problem,
 )
 from taskc.solvers.dense_check import DenseCheck, check_trajectory
-from taskc.solvers.finish import MAX_WAYPOINT_STEP, PATH_TOLERANCE, resample
+from taskc.solvers.finish import MAX_WAYPOINT_STEP, PATH_TOLERANCE, resample, with_constraints
 from taskc.timing import time_parameterize
 
 __all__ = ["MergedPaths", "incompatibility", "merge_parallel", "merge_paths"]
@@ -160,17 +160,18 @@ def merge_paths(
     positions = np.array(timed.positions)
     positions[0], positions[-1] = path[0], path[-1]
     timed = JointTrajectory(ordered, positions, timed.times, timed.velocities, timed.accelerations)
+    bound = bind_constraints(path_constraints, scene, idx)
     check = check_trajectory(
         scene,
         timed.positions,
         idx,
         times=timed.times,
         max_link_step=min(s.max_link_step for s in settings),
-        extra=full_state_problem(bind_constraints(path_constraints, scene, idx), idx),
+        extra=full_state_problem(bound, idx),
     )
     if not check.ok:
         return MergedPaths(None, check.comment, timed, check)
-    return MergedPaths(timed, "", None, check)
+    return MergedPaths(with_constraints(timed, bound), "", None, check)
 
 
 def _fractions(positions: np.ndarray) -> np.ndarray:

@@ -5,7 +5,8 @@ the compiler. The children's motions (disjoint joints, all from one state, or
 all to one state when planned backwards) become one motion: every child's path
 runs over the same fraction of its length at the same time, the result is
 time-parameterized with TOPPRA like every motion, and densely collision-checked
-in the shared state's scene. The far end of the merged motion combines every
+in the shared state's scene, under every child's path constraints (as the child
+recorded them). The far end of the merged motion combines every
 child's joint values and every child's scene changes.
 """
 
@@ -71,7 +72,9 @@ def merge_motions(parts: Sequence[SubTrajectory], forward: bool = True) -> tuple
     shared = [(p.start if forward else p.end).scene for p in parts]  # type: ignore[union-attr]
     far = [(p.end if forward else p.start).scene for p in parts]  # type: ignore[union-attr]
     base: PlanningScene = shared[0]
-    merged = merge_paths(base, trajectories, [_settings(p) for p in parts])
+    kept = [c for traj in trajectories for c in traj.path_constraints]
+    constraints = [c for i, c in enumerate(kept) if c not in kept[:i]]
+    merged = merge_paths(base, trajectories, [_settings(p) for p in parts], constraints)
     if merged.trajectory is None:
         markers: list[Marker] = []
         if merged.check is not None:

@@ -58,7 +58,7 @@ from taskc.robot.model import FloatArray
 from taskc.robot.trajectory import JointTrajectory
 from taskc.scene import PlanningScene
 from taskc.solvers.base import Solver
-from taskc.solvers.constraints import PathConstraintSpec
+from taskc.solvers.constraints import PathConstraintSpec, bind_constraints, resolved_constraints
 from taskc.stages._motion import (
     declare_motion_properties,
     frame_marker,
@@ -190,7 +190,15 @@ class MoveAlong(PropagatingEitherWay):
             for i, t in enumerate(targets)
         ]
         timeout = self.properties.get("timeout", None)
-        constraints = tuple(self.properties.get("path_constraints", ()))
+        # Bound once, at the stage's start: "the orientation at the start of the motion"
+        # is that of the whole motion, not of each piece (which would let it drift).
+        constraints = resolved_constraints(
+            bind_constraints(
+                self.properties.get("path_constraints", ()),
+                scene,
+                np.asarray(robot.group(group).joint_indices),
+            )
+        )
         current = scene
         pieces: list[JointTrajectory] = []
         for n, i in enumerate(order):
@@ -282,12 +290,14 @@ def _concatenate(pieces: list[JointTrajectory]) -> JointTrajectory:
         velocities.append(_or_zeros(piece.velocities, piece.positions)[1:])
         accelerations.append(_or_zeros(piece.accelerations, piece.positions)[1:])
         offset += float(t[-1])
+    kept = [c for piece in pieces for c in piece.path_constraints]
     return JointTrajectory(
         first.joint_names,
         np.concatenate(positions),
         np.concatenate(times),
         np.concatenate(velocities),
         np.concatenate(accelerations),
+        path_constraints=tuple(c for i, c in enumerate(kept) if c not in kept[:i]),
     )
 
 

@@ -134,7 +134,7 @@ def test_a_rerun_plans_only_incomplete_variants(local_run: tuple[Path, Any]) -> 
     fixed = taskc.batch(sweep, out=out, jobs=2)
     assert (fixed.planned, fixed.skipped) == (1, 3)
     assert [r["id"] for r in lines(out)] == ["0", "1", "2", "3"]  # one line per variant
-    assert json.loads((out / "1" / "solution.json").read_text())["format"] == "taskc.solution/1"
+    assert json.loads((out / "1" / "solution.json").read_text())["format"] == "taskc.solution/2"
     assert (out / "0" / "solution.json").stat().st_mtime_ns == before
 
 

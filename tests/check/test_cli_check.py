@@ -86,7 +86,7 @@ def test_a_file_of_another_format_is_refused(tmp_path):
     assert result.exit_code == 1
     assert (
         f"{path}: error: format: not a taskc solution file: it has format 'something/2'; "
-        "expected 'taskc.solution/1'"
+        "expected 'taskc.solution/2' (or 'taskc.solution/1')"
     ) in result.stderr
 
 

@@ -14,7 +14,7 @@ DOC = Path(__file__).resolve().parents[2] / "docs" / "solution-format.md"
 
 def example() -> str:
     blocks = re.findall(r"```json\n(.*?)```", DOC.read_text(encoding="utf-8"), re.S)
-    return next(block for block in blocks if '"format": "taskc.solution/1"' in block)
+    return next(block for block in blocks if '"format": "taskc.solution/2"' in block)
 
 
 def test_the_documented_example_is_valid_and_passes_the_check():

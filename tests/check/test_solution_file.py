@@ -39,7 +39,7 @@ def test_a_written_file_reads_back_equal_and_is_written_identically(panda, tmp_p
     assert again == document
     second = write_solution_file(tmp_path / "b.json", again)
     assert first.read_bytes() == second.read_bytes()
-    assert json.loads(first.read_text())["format"] == "taskc.solution/1"
+    assert json.loads(first.read_text())["format"] == "taskc.solution/2"
 
 
 def test_each_point_is_one_line(panda, tmp_path):
@@ -85,7 +85,7 @@ def test_malformed_documents_name_every_path(pick_data):
     assert errors(data) == [
         "seed: Input should be a valid integer",
         "solutions[0].segments[1].colour: unknown key (see docs/solution-format.md for the "
-        "keys of taskc.solution/1)",
+        "keys of taskc.solution/2)",
         "solutions[0].segments[2]: a segment needs 'joint_names' and 'points' (a trajectory) "
         "or 'scene_change'",
         "solutions[0].segments[3].points[4].t: Input should be a valid number",
