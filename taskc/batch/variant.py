@@ -1,9 +1,9 @@
 """Planning one variant: the single seam between batch planning and the planning pipeline.
 
-:func:`plan_variant` validates, compiles and plans one task with its parameter
-values, writes ``solution.json`` (and ``plan.rrd``) and returns the outcome as
-a results row. It is the only function of :mod:`taskc.batch` that touches the
-planning internals, so moving to the public API is a change to this module only.
+:func:`plan_variant` plans one task with its parameter values through the
+public API (``taskc.load(...).plan(..., jobs=1)``, the pipeline of ``taskc
+plan``), writes ``solution.json`` (and ``plan.rrd``) with ``PlanResult.save``
+and returns the outcome as a results row.
 """
 
 from __future__ import annotations
@@ -114,12 +114,8 @@ def plan_variant(
     Raises:
         Exception: Whatever planning raised unexpectedly (the caller retries).
     """
-    from taskc.compiler.build import compile_task
-    from taskc.compiler.validation import validate_task_file
-    from taskc.errors import InitError, TaskcError
-    from taskc.record.export import export_solutions, robot_reference
-    from taskc.record.solution_file import write_solution_file
-    from taskc.spec import load_task
+    import taskc
+    from taskc.pipeline.errors import TaskError
 
     row: dict[str, Any] = {
         "status": "error",
@@ -130,60 +126,42 @@ def plan_variant(
         "failure_comment": None,
         "error": None,
     }
-    diagnostics = validate_task_file(task_path, params=params, origins=origins)
-    errors = [d for d in diagnostics if d.severity == "error"]
-    if errors:
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        row["error"] = f"invalid variant: {errors[0]}{more}"
-        return row
     try:
-        loaded = load_task(task_path, params=params, origins=origins)
-        compiled = compile_task(loaded, seed=seed)
-    except TaskcError as error:
-        row["error"] = f"invalid variant: {error}"
+        task = taskc.load(task_path, params=params, origins=origins)
+        spec = task.spec
+        limit = spec.max_solutions if max_solutions is None else max_solutions
+        budget = spec.timeout if timeout is None else timeout
+        result = task.plan(limit, seed=seed, timeout=budget, record=record, jobs=1)
+    except TaskError as error:
+        row["error"] = f"invalid variant: {_first(error)}"
         return row
+    compiled = result.compiled
+    assert compiled is not None
     WORKER.saw(compiled.robot)
-    spec = loaded.spec
-    limit = spec.max_solutions if max_solutions is None else max_solutions
-    budget = spec.timeout if timeout is None else timeout
-    task = compiled.task
-    try:
-        task.plan(limit, budget)
-    except InitError as error:
-        row["error"] = f"invalid variant: {error}"
-        return row
     out = Path(out_dir)
-    document = export_solutions(
-        task,
-        compiled.robot,
-        compiled.start_scene,
-        task_name=task.name,
-        seed=task.seed,
-        robot_ref=robot_reference(compiled.robot, reference_dir or out),
-        max_solutions=limit or None,
-        planning_time_s=task.planning_time,
-    )
-    write_solution_file(out / SOLUTION_FILE, document)
-    if record:
-        from taskc.record.rerun_recorder import record_plan
-
-        record_plan(
-            out / RECORDING_FILE,
-            robot=compiled.robot,
-            start_scene=compiled.start_scene,
-            task=task,
-            planning_time_s=task.planning_time,
-        )
-    row["planning_time_s"] = round(task.planning_time, 4)
-    row["solutions"] = min(task.num_solutions, limit) if limit else task.num_solutions
-    if task.num_solutions:
+    result.save(out, relative_to=reference_dir or out)
+    core = compiled.task
+    row["planning_time_s"] = round(result.planning_time_s, 4)
+    row["solutions"] = len(result.solutions)
+    if result.solutions:
         row["status"] = "solved"
-        row["best_cost"] = float(task.solutions[0].cost)
+        row["best_cost"] = float(result.solutions[0].cost)
         return row
     row["status"] = "no_solution"
-    failure = first_failure(task.root.iter_stages())
+    failure = first_failure(core.root.iter_stages())
     if failure is not None:
         row["failing_stage"], row["failure_comment"] = failure
     elif budget is not None:
         row["failure_comment"] = f"no stage failed within the timeout of {budget:g} s"
     return row
+
+
+def _first(error: Any) -> str:
+    """The first error of a ``TaskError`` (and how many more), as a results row gives it."""
+    from taskc.pipeline.errors import errors_only
+
+    errors = errors_only(error.diagnostics) or list(error.diagnostics)
+    if not errors:
+        return str(error)
+    more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+    return f"{errors[0]}{more}"

@@ -136,7 +136,12 @@ def _record(
     return target, info.seconds, []
 
 
-def save(result: PlanResult, out: Path, interrupts: Interrupts | None = None) -> SavedOutputs:
+def save(
+    result: PlanResult,
+    out: Path,
+    interrupts: Interrupts | None = None,
+    relative_to: Path | None = None,
+) -> SavedOutputs:
     """Write the outputs of ``result`` into ``out`` (see :meth:`taskc.PlanResult.save`)."""
     from taskc.record.export import robot_reference
     from taskc.record.solution_file import document_to_json
@@ -157,7 +162,7 @@ def save(result: PlanResult, out: Path, interrupts: Interrupts | None = None) ->
         with flag.deferred():
             document = result.document
             if result.compiled is not None:
-                reference = robot_reference(result.compiled.robot, out)
+                reference = robot_reference(result.compiled.robot, relative_to or out)
                 document = document.model_copy(update={"robot": reference})
             text = document_to_json(document)
             json_temporary = _temporary(out, SOLUTION_FILE)

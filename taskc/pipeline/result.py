@@ -215,7 +215,11 @@ class PlanResult:
         return document_to_json(self.document)
 
     def save(
-        self, out_dir: str | os.PathLike[str], *, interrupts: Interrupts | None = None
+        self,
+        out_dir: str | os.PathLike[str],
+        *,
+        interrupts: Interrupts | None = None,
+        relative_to: str | os.PathLike[str] | None = None,
     ) -> SavedOutputs:
         """Write ``solution.json`` (and ``plan.rrd`` when recorded) into ``out_dir``, atomically.
 
@@ -228,6 +232,9 @@ class PlanResult:
         Args:
             out_dir: The output folder (created if missing).
             interrupts: The signal flag of the run (see :class:`taskc.Interrupts`).
+            relative_to: The folder the files will be read from, when they are
+                moved there after writing (a batch writes into a scratch folder):
+                paths in ``solution.json`` are relative to it (default ``out_dir``).
 
         Returns:
             What was written and notes on what was not.
@@ -237,4 +244,6 @@ class PlanResult:
         """
         from taskc.pipeline.outputs import save
 
-        return save(self, Path(out_dir), interrupts)
+        return save(
+            self, Path(out_dir), interrupts, None if relative_to is None else Path(relative_to)
+        )
