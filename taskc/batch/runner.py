@@ -306,12 +306,13 @@ def _check_task(sweep: Sweep) -> float | None:
     """Validate the task with its default parameters; its timeout. Raises ConfigError."""
     from taskc.compiler.validation import validate_task_file
     from taskc.spec import load_task
+    from taskc.spec.trust import plugins_trusted
 
-    diagnostics = validate_task_file(sweep.task)
+    diagnostics = validate_task_file(sweep.task, trust_plugins=plugins_trusted(running=True))
     errors = [d for d in diagnostics if d.severity == "error"]
     if errors:
         raise ConfigError(errors)
-    return load_task(sweep.task).spec.timeout
+    return load_task(sweep.task, trust_plugins=plugins_trusted(running=True)).spec.timeout
 
 
 def _check_out(out: Path) -> None:

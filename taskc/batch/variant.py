@@ -59,9 +59,10 @@ def preload(task_path: str | os.PathLike[str]) -> None:
     from taskc.errors import TaskcError
     from taskc.robot import load_robot
     from taskc.spec import load_task
+    from taskc.spec.trust import plugins_trusted
 
     try:
-        loaded = load_task(task_path)
+        loaded = load_task(task_path, trust_plugins=plugins_trusted(running=True))
         base_dir = loaded.directory or "."
         load_robot(robot_source(loaded.spec.robot, base_dir), base_dir=base_dir)
     except TaskcError:
@@ -120,6 +121,7 @@ def plan_variant(
     from taskc.record.export import export_solutions, robot_reference
     from taskc.record.solution_file import write_solution_file
     from taskc.spec import load_task
+    from taskc.spec.trust import plugins_trusted
 
     row: dict[str, Any] = {
         "status": "error",
@@ -130,14 +132,21 @@ def plan_variant(
         "failure_comment": None,
         "error": None,
     }
-    diagnostics = validate_task_file(task_path, params=params, origins=origins)
+    diagnostics = validate_task_file(
+        task_path, params=params, origins=origins, trust_plugins=plugins_trusted(running=True)
+    )
     errors = [d for d in diagnostics if d.severity == "error"]
     if errors:
         more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
         row["error"] = f"invalid variant: {errors[0]}{more}"
         return row
     try:
-        loaded = load_task(task_path, params=params, origins=origins)
+        loaded = load_task(
+            task_path,
+            params=params,
+            origins=origins,
+            trust_plugins=plugins_trusted(running=True),
+        )
         compiled = compile_task(loaded, seed=seed)
     except TaskcError as error:
         row["error"] = f"invalid variant: {error}"

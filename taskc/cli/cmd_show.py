@@ -7,7 +7,7 @@ from typing import Annotated, Any
 
 import typer
 
-from taskc.cli.common import RootOption, echo
+from taskc.cli.common import RootOption, TrustOption, echo
 
 
 def render(res: Any, node: Any, prefix: str = "", last: bool = True, top: bool = True) -> list[str]:
@@ -27,6 +27,8 @@ def render(res: Any, node: Any, prefix: str = "", last: bool = True, top: bool =
 
     guide = "" if top else ("└─ " if last else "├─ ")
     kind = node.template or node.type
+    if node.unchecked:
+        kind = f"{kind}  (not checked: its plugin was not imported)"
     user = describe(node.properties)
     if user:
         kind = f"{kind}  properties: {user}"
@@ -46,25 +48,24 @@ def align(lines: list[str]) -> list[str]:
 def show(
     file: Annotated[Path, typer.Argument(help="The task file.", show_default=False)],
     root: RootOption = None,
+    trust_plugins: TrustOption = None,
 ) -> None:
     """Print the stage tree with resolved interfaces: ↕ generator, ↓ forward, ↑ backward, ⤓ connect.
 
-    Nothing is planned and no robot is loaded for the tree. Exit code 1, with every
-    diagnostic, when the file is invalid.
+    Nothing is planned, no robot is loaded for the tree, and no code the file names
+    is imported (see --trust-plugins; a stage of a plugin's type is then shown as
+    ``?``). Exit code 1, with every diagnostic, when the file is invalid.
     """
-    from taskc.compiler.interfaces import resolve
+    from taskc.compiler.interfaces import resolve_any_role
     from taskc.compiler.tree import expand
-    from taskc.pipeline import TaskError, load
+    from taskc.compiler.validation import load_validated
 
-    try:
-        task = load(file, root=root)  # the file is read once
-    except TaskError as error:
-        for d in error.diagnostics:
-            echo(str(d), err=True)
-        raise typer.Exit(1) from None
-    for d in task.warnings:
+    loaded, diagnostics = load_validated(file, root=root, trust_plugins=trust_plugins)
+    for d in diagnostics:
         echo(str(d), err=True)
-    res = resolve(expand(task.spec))
+    if loaded is None or any(d.severity == "error" for d in diagnostics):
+        raise typer.Exit(1)
+    res = resolve_any_role(expand(loaded.spec))
     for line in align(render(res, res.root)):
         echo(line)
     echo(f"\ninterfaces: {res.sequence(res.root)}")

@@ -9,7 +9,15 @@ from typing import Annotated
 
 import typer
 
-from taskc.cli.common import PARAM_HELP, RootOption, XacroArgs, echo, parse_params, xacro_arguments
+from taskc.cli.common import (
+    PARAM_HELP,
+    RootOption,
+    TrustOption,
+    XacroArgs,
+    echo,
+    parse_params,
+    xacro_arguments,
+)
 
 
 def validate(
@@ -29,20 +37,22 @@ def validate(
         bool,
         typer.Option("--strict", help="Treat warnings as errors (exit 1 on any warning), for CI."),
     ] = False,
+    trust_plugins: TrustOption = None,
 ) -> None:
     """Check task files: YAML, schema, robot and scene names, references, interface directions.
 
-    Every error of every file is reported at once; nothing is planned. Exit code 0
-    when every file is valid, 1 otherwise (with --strict, also on a warning).
+    Every error of every file is reported at once; nothing is planned and no code
+    the files name is imported (see --trust-plugins). Exit code 0 when every file
+    is valid, 1 otherwise (with --strict, also on a warning).
     """
-    from taskc.compiler.validation import validate_task_file
+    from taskc.compiler.validation import validate_task_files
     from taskc.robot.xacro import command_line_xacro_args
 
     params, origins = parse_params(param)
-    diagnostics = []
     with command_line_xacro_args(xacro_arguments(xacro_arg)):
-        for file in files:
-            diagnostics.extend(validate_task_file(file, root=root, params=params, origins=origins))
+        diagnostics = validate_task_files(
+            files, root=root, params=params, origins=origins, trust_plugins=trust_plugins
+        )
     if strict:
         diagnostics = [replace(d, severity="error") for d in diagnostics]
     errors = [d for d in diagnostics if d.severity == "error"]

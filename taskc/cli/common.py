@@ -35,6 +35,19 @@ XacroArgs = Annotated[
 ]
 """The ``--xacro-arg`` option of the commands that load robots."""
 
+TrustOption = Annotated[
+    bool | None,
+    typer.Option(
+        "--trust-plugins/--no-trust-plugins",
+        help="Import the Python code the task files name (plugins:, predicate: modules, "
+        "installed taskc.stages entry points) and check the stages it defines. Without "
+        "it nothing is imported and those stages are reported as not checked; also set "
+        "by TASKC_TRUST_PLUGINS=1. Only for files whose code you trust.",
+        show_default=False,
+    ),
+]
+"""The ``--trust-plugins`` option of ``validate`` and ``show`` (decided by ``taskc.spec.trust``)."""
+
 P = ParamSpec("P")
 R = TypeVar("R")
 

@@ -27,10 +27,12 @@ from taskc.core.flags import Direction
 from taskc.core.stage import Stage
 from taskc.core.task import Task
 from taskc.errors import ConfigError, Diagnostic
+from taskc.safetext import quote
 from taskc.spec import registry
 from taskc.spec.planners import MultiPlanner, PlannerCommon
 from taskc.spec.properties import INHERITABLE
 from taskc.spec.source import YamlPath
+from taskc.spec.stages.unchecked import UncheckedStageSpec
 from taskc.spec.validate import LoadedTask
 
 
@@ -333,4 +335,16 @@ def compile_task(loaded: LoadedTask, *, seed: int | None = None) -> CompiledTask
             template without an end effector).
         RobotConfigError: The robot cannot be loaded.
     """
+    unchecked = [
+        loaded.diagnostic(
+            path,
+            f"stage {quote(stage.name)} of type {quote(stage.TYPE)} cannot be planned: it was "
+            "not checked, because the task was loaded without trusting its plugins "
+            "(load it with trust_plugins=True)",
+        )
+        for path, stage in loaded.spec.walk()
+        if isinstance(stage, UncheckedStageSpec)
+    ]
+    if unchecked:
+        raise ConfigError(unchecked)
     return Builder(loaded).compile(loaded.spec.seed if seed is None else seed)

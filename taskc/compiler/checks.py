@@ -23,6 +23,7 @@ from taskc.spec.scene import SceneSpec
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode
 from taskc.spec.stages.scene_ops import ModifySceneSpec
+from taskc.spec.stages.unchecked import UncheckedStageSpec
 from taskc.spec.validate import LoadedTask
 
 WORLD = "world"
@@ -268,7 +269,9 @@ class Checker:
         return value if isinstance(value, str) else None
 
     def stage(self, path: Path, spec: StageNode) -> None:
-        """Every name one stage writes."""
+        """Every name one stage writes (none of a stage whose plugin was not imported)."""
+        if isinstance(spec, UncheckedStageSpec):
+            return
         self.common(path, spec, None)
         self.properties((*path, "properties"), getattr(spec, "properties", None))
         group = self.effective_group(path, spec)

@@ -6,10 +6,20 @@ Each node of the expanded tree becomes the core stage of its role (a bare
 it, exactly as ``Task.init`` does. Errors come back with the stage object, which
 maps to the node and so to the stage's line in the task file. Nothing here
 imports a robot, a solver or a planner.
+
+A stage whose plugin was not imported (``taskc validate`` without
+``--trust-plugins``) has an unknown role. Its interface is treated as unknown:
+the tree is resolved once for every role it could have (generator, propagator
+either way, forward, backward, connect; a plugin stage holds no children), and
+only the errors found under *every* assumption are reported — those hold
+whatever the plugin declares, while an error that some role would avoid is not
+reported against its neighbours. With more than :data:`MAX_UNCHECKED` such
+stages the interfaces are not checked (a warning says so).
 """
 
 from __future__ import annotations
 
+import itertools
 import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -38,7 +48,14 @@ from taskc.core.serial import SerialContainer
 from taskc.core.stage import Stage
 from taskc.core.task import Task
 from taskc.errors import Diagnostic
+from taskc.spec.registry import Role
 from taskc.spec.validate import LoadedTask
+
+ROLES_TRIED: tuple[Role, ...] = ("generator", "propagator", "forward", "backward", "connect")
+"""The roles an unchecked plugin stage may have (a plugin stage holds no children)."""
+
+MAX_UNCHECKED = 4
+"""The most unchecked stages whose roles are enumerated (5 ** 4 = 625 resolutions)."""
 
 _CODES = {GENERATE: "GEN", CONNECT: "CONN", PROPAGATE_FORWARDS: "FW", PROPAGATE_BACKWARDS: "BW"}
 _KINDS = {
@@ -100,17 +117,20 @@ class Resolution:
     root: Node
     stages: dict[int, Stage] = field(default_factory=dict)
     errors: list[tuple[Node, str]] = field(default_factory=list)
+    checked: bool = True
 
     def flags(self, node: Node) -> InterfaceFlags:
         """The resolved interface of a node."""
         return self.stages[id(node)].required_interface()
 
     def arrow(self, node: Node) -> str:
-        """↓ forward, ↑ backward, ↕ generator, ⤓ connect, ? unresolved."""
-        return arrow(self.flags(node))
+        """↓ forward, ↑ backward, ↕ generator, ⤓ connect, ? unresolved or unchecked."""
+        return "?" if node.unchecked else arrow(self.flags(node))
 
     def kind(self, node: Node) -> str:
         """``generator``, ``connect``, ``forward``, ``backward`` or the flow symbols."""
+        if node.unchecked:
+            return "unknown (plugin not imported)"
         flags = self.flags(node)
         return _KINDS.get(flags, flow_symbols(flags))
 
@@ -122,6 +142,8 @@ class Resolution:
         return " ".join(self._code(child) for child in node.children)
 
     def _code(self, node: Node) -> str:
+        if node.unchecked:
+            return "?"
         if node.role == "container-serial":
             return f"[{self.sequence(node)}]"
         return _CODES.get(self.flags(node), "?")
@@ -239,6 +261,42 @@ def diagnostics(task: LoadedTask, res: Resolution) -> Iterator[Diagnostic]:
         yield task.diagnostic(node.origin, text)
 
 
+def resolve_any_role(root: Node) -> Resolution:
+    """Resolve ``root``, trying every role of its unchecked plugin stages (see the module doc).
+
+    Args:
+        root: The expanded tree.
+
+    Returns:
+        The resolution of the first assumption without errors (else of the first
+        one), holding only the errors every assumption has; ``checked`` is False
+        when there were too many unchecked stages to try.
+    """
+    unknown = [node for node in root.walk() if node.unchecked]
+    if not unknown:
+        return resolve(root)
+    if len(unknown) > MAX_UNCHECKED:
+        return Resolution(root, resolve(root).stages, [], checked=False)
+    common: set[tuple[int, str]] | None = None
+    shown: Resolution | None = None
+    chosen: tuple[Role, ...] = ()
+    for roles in itertools.product(ROLES_TRIED, repeat=len(unknown)):
+        for node, role in zip(unknown, roles, strict=True):
+            node.assumed_role = role
+        res = resolve(root)
+        found = {(id(node), message) for node, message in res.errors}
+        common = found if common is None else common & found
+        if shown is None or (shown.errors and not found):
+            shown, chosen = res, roles
+        if not common and not shown.errors:
+            break
+    assert shown is not None and common is not None
+    for node, role in zip(unknown, chosen, strict=True):
+        node.assumed_role = role
+    shown.errors = [(node, text) for node, text in shown.errors if (id(node), text) in common]
+    return shown
+
+
 def check_interfaces(task: LoadedTask) -> list[Diagnostic]:
     """Resolve the interfaces of a task's tree; every mismatch at its stage's line.
 
@@ -249,4 +307,12 @@ def check_interfaces(task: LoadedTask) -> list[Diagnostic]:
         root = expand(task.spec)
     except Broken:
         return []
-    return list(diagnostics(task, resolve(root)))
+    res = resolve_any_role(root)
+    if not res.checked:
+        unknown = [node for node in root.walk() if node.unchecked]
+        message = (
+            f"interface directions not checked: {len(unknown)} stages are of types whose "
+            f"plugins were not imported (at most {MAX_UNCHECKED} can be assumed each role)"
+        )
+        return [task.diagnostic(unknown[0].origin, message, severity="warning")]
+    return list(diagnostics(task, res))

@@ -134,6 +134,8 @@ def template_problems(root: Node) -> Iterator[tuple[Node, str]]:
                     ),
                 )
         state = _STATE.get(node.template)
+        if any(n.unchecked for n in node.walk()):
+            continue  # a stage whose plugin was not imported may provide the state
         if state is not None and generated_value(root, node, state) is None:
             generator = generator_below(node)
             where = f"its pose generator '{generator.name}'" if generator else "its pose generator"

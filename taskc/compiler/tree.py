@@ -26,6 +26,7 @@ from taskc.spec.stages.templates import (
     SimpleGraspBaseSpec,
     SimpleGraspSpec,
 )
+from taskc.spec.stages.unchecked import UncheckedStageSpec
 from taskc.spec.task import TaskSpec
 
 _CHILDREN_KEYS = frozenset({"name", "stages", "stage", "properties"})
@@ -48,6 +49,10 @@ class Node:
             expansions, else None.
         instance: The ``use:`` stage this node was instantiated by, if any.
         parent: The parent node (None for the root).
+        unchecked: True for a stage of a type whose plugin was not imported
+            (:class:`~taskc.spec.stages.unchecked.UncheckedStageSpec`): its role is
+            unknown, and :attr:`role` is the role assumed for it (see
+            :func:`taskc.compiler.interfaces.check_interfaces`).
     """
 
     type: str
@@ -60,10 +65,14 @@ class Node:
     template: str | None = None
     instance: YamlPath | None = None
     parent: Node | None = field(default=None, repr=False)
+    unchecked: bool = False
+    assumed_role: Role = "propagator"
 
     @property
     def role(self) -> Role:
         """The interface role of the stage type (``container-serial`` for templates)."""
+        if self.unchecked:
+            return self.assumed_role
         return registry.get(self.type).role
 
     @property
@@ -139,6 +148,8 @@ class Expander:
         """The node of one stage spec (templates expanded)."""
         if isinstance(spec, UseSpec):
             return self.use(spec, using)
+        if isinstance(spec, UncheckedStageSpec):
+            return Node(spec.TYPE, spec.name, spec.yaml_path, instance=instance, unchecked=True)
         assert isinstance(spec, StageSpec)
         if isinstance(spec, PickPlaceSpec):
             return self.pick_place(spec, using, instance)

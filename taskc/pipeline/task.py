@@ -49,11 +49,20 @@ def _validated(
     root: str | os.PathLike[str] | None = None,
     params: Parameters | None = None,
     origins: Mapping[str, str] | None = None,
+    trust_plugins: bool | None = None,
 ) -> tuple[LoadedTask, list[Diagnostic]]:
     """Parse and validate once; the task and its warnings, or TaskError with every error."""
     from taskc.compiler.validation import load_validated
+    from taskc.spec.trust import plugins_trusted
 
-    loaded, diagnostics = load_validated(file, text, root=root, params=params, origins=origins)
+    loaded, diagnostics = load_validated(
+        file,
+        text,
+        root=root,
+        params=params,
+        origins=origins,
+        trust_plugins=plugins_trusted(trust_plugins, running=True),
+    )
     if loaded is None or errors_only(diagnostics):
         raise TaskError(diagnostics)
     return loaded, diagnostics
@@ -65,8 +74,15 @@ def load(
     params: Parameters | None = None,
     root: str | os.PathLike[str] | None = None,
     origins: Mapping[str, str] | None = None,
+    trust_plugins: bool | None = None,
 ) -> Task:
     """Load and validate a task file (read once), as ``taskc validate`` does.
+
+    A task is loaded to be planned, so the code it names — ``plugins:``,
+    ``predicate:`` modules, installed ``taskc.stages`` entry points — is imported
+    (as ``taskc plan`` does). To check a file whose code you do not trust, pass
+    ``trust_plugins=False``: nothing is imported, and stages of plugin types are
+    kept unchecked with a warning (such a task cannot be planned).
 
     Args:
         path: The task file (``.yaml``).
@@ -75,6 +91,8 @@ def load(
         root: The directory includes must stay in (default: the task file's directory).
         origins: Where each of ``params`` was given, for messages (default:
             ``given by taskc.load``).
+        trust_plugins: Import the code the task names (default: yes, see
+            :func:`taskc.spec.trust.plugins_trusted`).
 
     Returns:
         The validated task; its warnings are in ``task.warnings``.
@@ -86,7 +104,7 @@ def load(
     file = os.fspath(path)
     if params and origins is None:
         origins = {name: "given by taskc.load" for name in params}
-    return Task(*_validated(file, None, root, params, origins))
+    return Task(*_validated(file, None, root, params, origins, trust_plugins))
 
 
 class Task:
@@ -104,7 +122,11 @@ class Task:
 
     @classmethod
     def from_dict(
-        cls, data: Mapping[str, Any], source: str | os.PathLike[str] | None = None
+        cls,
+        data: Mapping[str, Any],
+        source: str | os.PathLike[str] | None = None,
+        *,
+        trust_plugins: bool | None = None,
     ) -> Task:
         """A task from plain data (what ``yaml.safe_load`` of a task file gives), validated.
 
@@ -117,6 +139,7 @@ class Task:
             source: A file name for messages; relative paths in the data (robot
                 configs, includes, meshes) resolve against its folder (default:
                 ``<dict>`` in the current folder).
+            trust_plugins: Import the code the task names, as :func:`load` (default: yes).
 
         Raises:
             TaskError: The data is not a valid task.
@@ -131,7 +154,7 @@ class Task:
             text = to_yaml(data, file)
         except TaskcError as error:
             raise TaskError.of(error, file) from None
-        return cls(*_validated(file, text))
+        return cls(*_validated(file, text, trust_plugins=trust_plugins))
 
     # -- what it is ------------------------------------------------------------------
     @property

@@ -151,6 +151,9 @@ def discriminator(choose: Callable[[Any], str | None], error: str, expected: str
 
     def discriminate(value: Any) -> str | None:
         if isinstance(value, BaseModel):  # serializing: look at its keys, as in YAML
+            member = getattr(type(value), "UNION_TAG", None)
+            if isinstance(member, str):  # a model that says which member it is
+                return f"@{member}"
             fields = type(value).model_fields
             value = {(info.alias or name): getattr(value, name) for name, info in fields.items()}
         picked = choose(value)

@@ -13,6 +13,7 @@ from taskc.spec import registry
 from taskc.spec.properties import INHERITABLE, PropertiesSpec
 from taskc.spec.stages.base import StageNode
 from taskc.spec.stages.containers import UseSpec
+from taskc.spec.stages.unchecked import UncheckedStageSpec
 from taskc.spec.validate import LoadedTask, register_check
 
 
@@ -88,6 +89,8 @@ def _reads_below(
         if template is None or stage.template in seen:
             return set()
         return _reads_below(template, templates, seen | {stage.template})
+    if isinstance(stage, UncheckedStageSpec):
+        return set(INHERITABLE)  # its plugin was not imported: it may read any property
     entry = registry.find(stage.TYPE)
     reads = set(entry.reads) if entry is not None else set()
     for _, child in stage.child_stages():

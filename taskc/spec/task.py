@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 import sys
 from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import TYPE_CHECKING, Annotated, Any, ForwardRef, TypeAlias, Union
 
 from annotated_types import Len
@@ -31,23 +33,54 @@ from taskc.spec.properties import PropertiesSpec
 from taskc.spec.scene import SceneSpec
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode
+from taskc.spec.stages.unchecked import UncheckedStageSpec, unchecked_class
 
 if TYPE_CHECKING:
     Stage: TypeAlias = StageNode
     """At run time, the union of the registered stage types (see ``rebuild_models``)."""
 
 
+_UNCHECKED: ContextVar[bool] = ContextVar("taskc_unchecked_types", default=False)
+"""True while a task is validated whose plugins were not imported (see :func:`unchecked_types`)."""
+
+
+@contextmanager
+def unchecked_types(enabled: bool = True) -> Iterator[None]:
+    """Validate stages of unknown types as :class:`UncheckedStageSpec` instead of rejecting them.
+
+    Used when the task's plugins were not imported (no ``--trust-plugins``): such a
+    stage's type may come from one of them.
+
+    Args:
+        enabled: Whether to do so (False: unknown types are errors, as usual).
+    """
+    token = _UNCHECKED.set(enabled)
+    try:
+        yield
+    finally:
+        _UNCHECKED.reset(token)
+
+
 def _stage_kind(value: Any) -> str | None:
     key = first_key(value)
     entry = registry.find(key) if key is not None else None
     if entry is None:
-        return None
+        return "plugin" if key is not None and _UNCHECKED.get() else None
     return key if entry.builtin else "plugin"
 
 
 def _validate_plugin_stage(value: Any) -> Any:
     """Validate a stage of a plugin's type with its own model (resolved at validation time)."""
-    entry = registry.get(str(first_key(value)))
+    if isinstance(value, UncheckedStageSpec):
+        return value
+    key = str(first_key(value))
+    entry = registry.find(key)
+    if entry is None:  # only in unchecked_types(): the plugin that may define it is not imported
+        try:
+            return unchecked_class(key).model_validate({key: value[key]})
+        except ValidationError as error:
+            first = error.errors(include_url=False)[0]
+            raise spec_error(f"the stage's name: {first['msg'].lower()}", at=key) from None
     try:
         return entry.params.model_validate(value)
     except ValidationError as error:

@@ -22,7 +22,8 @@ from taskc.spec.diagnostics import from_validation_error, sort_diagnostics
 from taskc.spec.loader import load_yaml
 from taskc.spec.parameters import Substitution, apply_parameters
 from taskc.spec.source import Mark, SourceMap, YamlPath, format_path
-from taskc.spec.task import _MODULE_PATH, TaskSpec, assign_paths
+from taskc.spec.task import _MODULE_PATH, TaskSpec, assign_paths, unchecked_types
+from taskc.spec.trust import ENTRY_POINT_GROUP, declared_entry_points, plugins_trusted
 
 
 @dataclass(frozen=True)
@@ -36,6 +37,10 @@ class LoadedTask:
         root: The directory includes (and a robot config given as a path) must stay in.
         parameters: The value of every task parameter (default or override).
         substitution: How ``$name`` references were replaced (for locating errors).
+        plugins_trusted: Whether the task's plugin, predicate and entry-point modules
+            may be imported (were imported, for ``plugins:``); when False, stages of
+            types no imported module registered are
+            :class:`~taskc.spec.stages.unchecked.UncheckedStageSpec`.
     """
 
     spec: TaskSpec
@@ -44,6 +49,7 @@ class LoadedTask:
     root: str = ""
     parameters: Mapping[str, Any] = field(default_factory=dict)
     substitution: Substitution | None = field(default=None, compare=False, repr=False)
+    plugins_trusted: bool = True
 
     @property
     def directory(self) -> str:
@@ -102,14 +108,13 @@ def registered_checks() -> list[Check]:
     return list(_CHECKS)
 
 
-ENTRY_POINT_GROUP = "taskc.stages"
-"""Installed packages list their stage modules under this entry-point group."""
-
 _entry_point_errors: list[str] | None = None
 
 
 def load_entry_point_plugins() -> list[str]:
     """Import every module of the ``taskc.stages`` entry-point group, once per process.
+
+    Only called when plugins are trusted (:func:`taskc.spec.trust.plugins_trusted`).
 
     Returns:
         One message per module that failed to import (the same list on later calls).
@@ -190,12 +195,19 @@ def _has_error(diagnostics: Iterable[Diagnostic]) -> bool:
     return any(d.severity == "error" for d in diagnostics)
 
 
+def _names_plugins(data: Any) -> bool:
+    """Whether the raw task data lists modules under ``plugins:``."""
+    plugins = data.get("plugins") if isinstance(data, dict) else None
+    return isinstance(plugins, list) and bool(plugins)
+
+
 def _load(
     path: str | os.PathLike[str],
     text: str | None,
     root: str | os.PathLike[str] | None,
     params: Params | None = None,
     origins: Mapping[str, str] | None = None,
+    trusted: bool = False,
 ) -> tuple[LoadedTask | None, list[Diagnostic]]:
     document = load_yaml(path, text, root=root)
     diagnostics = list(document.diagnostics)
@@ -205,17 +217,29 @@ def _load(
     diagnostics += substitution.diagnostics
     if _has_error(diagnostics):
         return None, sort_diagnostics(diagnostics)
-    diagnostics += [
-        Diagnostic(document.file, 1, 1, "", message) for message in load_entry_point_plugins()
-    ]
-    diagnostics += _load_plugins(substitution.data, document.marks)
-    spec, found = check_schema(substitution.data, document.marks, document.file)
+    if trusted:
+        diagnostics += [
+            Diagnostic(document.file, 1, 1, "", message) for message in load_entry_point_plugins()
+        ]
+        diagnostics += _load_plugins(substitution.data, document.marks)
+    # untrusted: nothing is imported; a stage type a plugin may define is kept unchecked
+    maybe_plugin = not trusted and (
+        _names_plugins(substitution.data) or bool(declared_entry_points())
+    )
+    with unchecked_types(maybe_plugin):
+        spec, found = check_schema(substitution.data, document.marks, document.file)
     diagnostics += [substitution.note(d) for d in found]
     if spec is None or _has_error(diagnostics):
         return None, sort_diagnostics(diagnostics)
     top = os.fspath(root) if root is not None else (os.path.dirname(document.file) or ".")
     loaded = LoadedTask(
-        spec, document.marks, document.file, top, dict(substitution.values), substitution
+        spec,
+        document.marks,
+        document.file,
+        top,
+        dict(substitution.values),
+        substitution,
+        plugins_trusted=trusted,
     )
     return loaded, sort_diagnostics(diagnostics)
 
@@ -227,6 +251,7 @@ def load_task(
     root: str | os.PathLike[str] | None = None,
     params: Params | None = None,
     origins: Mapping[str, str] | None = None,
+    trust_plugins: bool | None = None,
 ) -> LoadedTask:
     """Load a task file and validate it against the schema (no semantic checks).
 
@@ -237,6 +262,10 @@ def load_task(
         params: Parameter values replacing the defaults of its ``parameters:``.
         origins: Where each of ``params`` comes from, for messages (e.g.
             ``"given by --param object_x"``).
+        trust_plugins: Import the modules the task names (``plugins:``, ``predicate:``
+            modules, installed ``taskc.stages`` entry points) and check what they
+            define; None: only when ``TASKC_TRUST_PLUGINS=1``
+            (:func:`taskc.spec.trust.plugins_trusted`).
 
     Returns:
         The loaded task.
@@ -244,7 +273,8 @@ def load_task(
     Raises:
         ConfigError: With every diagnostic found, if the file is not schema-valid.
     """
-    task, diagnostics = _load(path, text, root, params, origins)
+    trusted = plugins_trusted(trust_plugins)
+    task, diagnostics = _load(path, text, root, params, origins, trusted)
     if task is None:
         raise ConfigError(diagnostics)
     return task
@@ -258,6 +288,7 @@ def validate_file(
     root: str | os.PathLike[str] | None = None,
     params: Params | None = None,
     origins: Mapping[str, str] | None = None,
+    trust_plugins: bool | None = None,
 ) -> list[Diagnostic]:
     """Every problem of a task file: YAML, parameters, schema, then the semantic checks.
 
@@ -272,13 +303,23 @@ def validate_file(
         root: The directory includes must stay in (default: the task file's directory).
         params: Parameter values replacing the defaults of its ``parameters:``.
         origins: Where each of ``params`` comes from, for messages.
+        trust_plugins: Import the modules the task names (``plugins:``, ``predicate:``
+            modules, installed ``taskc.stages`` entry points) and check what they
+            define; None: only when ``TASKC_TRUST_PLUGINS=1``
+            (:func:`taskc.spec.trust.plugins_trusted`).
 
     Returns:
         The diagnostics in file order; no error means the file is valid.
     """
-    return load_and_validate(path, text, checks=checks, root=root, params=params, origins=origins)[
-        1
-    ]
+    return load_and_validate(
+        path,
+        text,
+        checks=checks,
+        root=root,
+        params=params,
+        origins=origins,
+        trust_plugins=trust_plugins,
+    )[1]
 
 
 def load_and_validate(
@@ -289,6 +330,7 @@ def load_and_validate(
     root: str | os.PathLike[str] | None = None,
     params: Params | None = None,
     origins: Mapping[str, str] | None = None,
+    trust_plugins: bool | None = None,
 ) -> tuple[LoadedTask | None, list[Diagnostic]]:
     """Parse a task file once: the loaded task (if schema-valid) and every diagnostic.
 
@@ -299,12 +341,17 @@ def load_and_validate(
         root: The directory includes must stay in (default: the task file's directory).
         params: Parameter values replacing the defaults of its ``parameters:``.
         origins: Where each of ``params`` comes from, for messages.
+        trust_plugins: Import the modules the task names (``plugins:``, ``predicate:``
+            modules, installed ``taskc.stages`` entry points) and check what they
+            define; None: only when ``TASKC_TRUST_PLUGINS=1``
+            (:func:`taskc.spec.trust.plugins_trusted`).
 
     Returns:
         The loaded task (None when the schema rejects it) and the diagnostics in
         file order; the task is valid when no diagnostic is an error.
     """
-    task, diagnostics = _load(path, text, root, params, origins)
+    trusted = plugins_trusted(trust_plugins)
+    task, diagnostics = _load(path, text, root, params, origins, trusted)
     if task is None:
         return None, diagnostics
     note = task.substitution.note if task.substitution is not None else (lambda d: d)

@@ -50,7 +50,7 @@ def test_there_are_snippets() -> None:
 def test_snippet_is_valid(snippets: Path, text: str) -> None:
     path = snippets / "snippet.yaml"
     path.write_text(text, encoding="utf-8")
-    assert [str(d) for d in validate_task_file(path)] == []
+    assert [str(d) for d in validate_task_file(path, trust_plugins=True)] == []
 
 
 def test_stage_reference_is_current() -> None:

@@ -72,7 +72,7 @@ def plugin(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path]:
 
 
 def _planned(path: Path):
-    compiled = compile_task(load_task(path))
+    compiled = compile_task(load_task(path, trust_plugins=True))
     assert compiled.task.plan()
     return compiled
 
@@ -84,7 +84,7 @@ def _stage(compiled, name: str):
 def test_a_plugin_stage_reads_inherited_and_exposed_user_properties(plugin: Path) -> None:
     task = plugin / "task.yaml"
     task.write_text(PLUGIN_TASK, encoding="utf-8")
-    assert [d for d in validate_task_file(task) if d.severity == "error"] == []
+    assert [d for d in validate_task_file(task, trust_plugins=True) if d.severity == "error"] == []
     compiled = _planned(task)
     (solution,) = _stage(compiled, "report").solutions
     assert solution.comment == "prop1='test' speed=5.4"
@@ -141,7 +141,9 @@ def test_validate_types_user_properties_by_their_first_value(
         "      speed: {from_parent: prop4}\n", f"      speed: {{from_parent: prop4}}\n{extra}"
     )
     task.write_text(text, encoding="utf-8")
-    found = [f"{d.severity}: {d.path}: {d.message}" for d in validate_task_file(task)]
+    found = [
+        f"{d.severity}: {d.path}: {d.message}" for d in validate_task_file(task, trust_plugins=True)
+    ]
     assert found == ([] if expected is None else [expected])
 
 

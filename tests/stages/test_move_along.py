@@ -184,9 +184,9 @@ def my_package(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Iterator[Path
 
 def test_documented_task_file_validates(my_package: Path) -> None:
     [task_text] = [b for b in doc_blocks("yaml") if b.startswith("task:")]
-    assert validate_file(my_package / "pour.yaml", task_text) == []
+    assert validate_file(my_package / "pour.yaml", task_text, trust_plugins=True) == []
     broken = task_text.replace("angle: 2.0", "angle: -2.0")
-    [diagnostic] = validate_file(my_package / "pour.yaml", broken)
+    [diagnostic] = validate_file(my_package / "pour.yaml", broken, trust_plugins=True)
     assert diagnostic.path.endswith(".angle") and "greater than 0" in diagnostic.message
 
 
@@ -226,7 +226,7 @@ def test_documented_task_compiles_and_plans(my_package: Path) -> None:
     [task_text] = [b for b in doc_blocks("yaml") if b.startswith("task:")]
     path = my_package / "pour.yaml"
     path.write_text(task_text)
-    compiled = compile_task(load_task(path))
+    compiled = compile_task(load_task(path, trust_plugins=True))
     assert compiled.task.plan(), compiled.task.explain_failure()
     [motion] = motions(compiled.task.solutions[0])
     assert physics_problems(motion.start.scene, motion.trajectory) == []
