@@ -206,11 +206,11 @@ def _well_formed(names: Any) -> bool:
 
 
 def _from_model(
-    source: Path | RobotSources, base_dir: Path, xacro_args: dict[str, str]
+    source: Path | RobotSources, base_dir: Path, xacro_args: dict[str, str], root: str | None
 ) -> tuple[RobotNames, list[Path]]:
-    from taskc.robot import load_robot
+    from taskc.robot import load_robot, resources
 
-    robot = load_robot(source, base_dir=base_dir, xacro_args=xacro_args)
+    robot = load_robot(source, base_dir=base_dir, xacro_args=xacro_args, root=root)
     names = RobotNames(
         name=robot.name,
         groups={g: list(v.joint_names) for g, v in robot.groups.items()},
@@ -236,7 +236,22 @@ def _from_model(
         },
         mimic={m.name: m.primary for m in robot.mimic_joints.values()},
     )
-    return names, list(robot.origin.source_files)
+    meshes = [
+        resources.resolve_uri(m.filename, robot.urdf_path.parent, list(robot.package_dirs))
+        for m in robot.urdf_info.meshes
+    ]  # checked when the names are built; a changed mesh file rebuilds them
+    return names, [*robot.origin.source_files, *dict.fromkeys(p for p in meshes if p is not None)]
+
+
+def confined_root(source: Path | RobotSources, root: str | None) -> str | None:
+    """The root a robot's own files must stay in: none for a bundled robot (taskc's data)."""
+    from taskc.robot import resources
+
+    if root is None:
+        return None
+    if isinstance(source, Path) and source.resolve().parent == resources.bundled_dir().resolve():
+        return None
+    return root
 
 
 _MEMO: dict[str, RobotNames] = {}
@@ -266,14 +281,15 @@ def robot_names(
     args = {**given_xacro_args(), **dict(xacro_args or {})}
     base = Path(base_dir).resolve()
     source = robot_source(robot, base, root)
-    key = _key(source, base, args)
+    top = confined_root(source, root)
+    key = _key(source, base, args) + ("" if top is None else "\nroot " + os.path.realpath(top))
     found = _MEMO.get(key)
     if found is not None:
         return found
     cache = _cache_file(source, key)
     found = _read(cache)
     if found is None:
-        found, sources = _from_model(source, base, args)
+        found, sources = _from_model(source, base, args, top)
         try:
             cache.parent.mkdir(parents=True, exist_ok=True)
             data = {

@@ -15,7 +15,8 @@ from taskc.robot.diagnostics import Reporter
 from taskc.robot.sources import resolve_file
 from taskc.robot.xacro import XacroError, expand_xacro, xacro_arg_defaults
 from taskc.robot.xmlread import XmlElement, XmlProblem, parse_xml, parse_xml_file
-from taskc.spec.files import read_bytes
+from taskc.safetext import quote
+from taskc.spec.files import inside, read_bytes
 
 
 @dataclass
@@ -52,12 +53,22 @@ def _one(report: Reporter, folder: Path, patterns: tuple[str, ...], kind: str) -
 
 
 def find_files(
-    report: Reporter, sources: RobotSources, base_dir: Path, cli_args: Mapping[str, str]
+    report: Reporter,
+    sources: RobotSources,
+    base_dir: Path,
+    cli_args: Mapping[str, str],
+    root: Path | None = None,
 ) -> RobotFiles | None:
-    """Resolve the files a robot names; problems are reported (None when fatal)."""
-    urdf = resolve_file(report, sources.urdf, ("urdf",), "URDF", base_dir)
-    srdf = resolve_file(report, sources.srdf, ("srdf",), "SRDF", base_dir)
-    limits = resolve_file(report, sources.joint_limits, ("joint_limits",), "joint limits", base_dir)
+    """Resolve the files a robot names; problems are reported (None when fatal).
+
+    With ``root`` (a user's robot), every file found must be inside it: a path that
+    leaves it is refused before it is read, at its key.
+    """
+    urdf = resolve_file(report, sources.urdf, ("urdf",), "URDF", base_dir, root)
+    srdf = resolve_file(report, sources.srdf, ("srdf",), "SRDF", base_dir, root)
+    limits = resolve_file(
+        report, sources.joint_limits, ("joint_limits",), "joint limits", base_dir, root
+    )
     roots = [(base_dir / p).resolve() for p in sources.package_dirs]
     for k, root in enumerate(roots):
         if not root.is_dir():
@@ -84,6 +95,11 @@ def find_files(
             srdf = _one(report, config, ("*.srdf.xacro", "*.srdf"), "SRDF")
         if sources.joint_limits is None and (config / "joint_limits.yaml").is_file():
             limits = config / "joint_limits.yaml"
+    if root is not None:  # a package's own files (found by name) may be symlinks out of it
+        for key, path in (("urdf", urdf), ("srdf", srdf), ("joint_limits", limits)):
+            if path is not None and not inside(str(path), str(root)) and not _installed(path):
+                report.error((key,), f"{key} file {quote(str(path), 200)} is outside the root")
+                return None
     if urdf is None:
         return None
     found = packages.package_map(packages.search_roots(roots))
@@ -95,6 +111,21 @@ def find_files(
     args.update(cli_args)
     read = [p for p in (urdf, srdf, limits) if p is not None]
     return RobotFiles(urdf, srdf, limits, found, args, read)
+
+
+def _installed(path: Path) -> bool:
+    """Whether ``path`` is in the installed data packages (example-robot-data)."""
+    return inside(str(path), str(resources.share_dir()))
+
+
+def outside(files: RobotFiles, root: Path) -> list[Path]:
+    """The files read for a robot that are neither in ``root`` nor in one of its packages.
+
+    The packages are the folders ``package://NAME`` and ``$(find NAME)`` resolve to
+    (``package_dirs``, the ROS paths, installed data), which are not confined.
+    """
+    allowed = [root, resources.share_dir(), *files.packages.values()]
+    return [p for p in files.read if not any(inside(str(p), str(a)) for a in allowed)]
 
 
 def expanded_urdf(report: Reporter, files: RobotFiles, expand: bool) -> Path:

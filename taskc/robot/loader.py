@@ -19,6 +19,7 @@ from taskc.robot.files import (
     expanded_urdf,
     find_files,
     mentions_packages,
+    outside,
     srdf_root,
 )
 from taskc.robot.joint_limits import JointLimitsContent, read_joint_limits
@@ -27,6 +28,7 @@ from taskc.robot.model import RobotModel, RobotOrigin
 from taskc.robot.srdf import Place, SrdfContent, read_srdf_content
 from taskc.robot.urdf import UrdfInfo
 from taskc.robot.xacro import given_xacro_args
+from taskc.safetext import quote
 from taskc.spec.loader import load_yaml
 
 _cache: dict[tuple[Any, ...], RobotModel] = {}
@@ -79,8 +81,9 @@ def load_robot(
     *,
     base_dir: str | os.PathLike[str] = ".",
     xacro_args: Mapping[str, str] | None = None,
+    root: str | os.PathLike[str] | None = None,
 ) -> RobotModel:
-    """Load a robot; cached per resolved source and xacro arguments.
+    """Load a robot; cached per resolved source, xacro arguments and root.
 
     Args:
         robot: A bundled robot (``"panda"``), a config file, or a mapping of robot
@@ -90,22 +93,28 @@ def load_robot(
         base_dir: What relative paths in a mapping are relative to.
         xacro_args: ``xacro:arg`` values that override the config's and those of the
             command line (``--xacro-arg``, see ``command_line_xacro_args``).
+        root: For a robot a task names by path (an untrusted file): the folder every
+            file the robot's own files name must stay in — its URDF, SRDF and joint
+            limits (refused before they are read), xacro includes and mesh files —
+            except files of packages (``package://``, ``$(find)``, data packages).
+            None (bundled robots, the Python API) confines nothing.
 
     Raises:
         RobotConfigError: For any problem with the config, URDF, SRDF, xacro or joint
             limits, with every diagnostic found (file, line:col where known, the fix).
     """
     args = {**given_xacro_args(), **dict(xacro_args or {})}
+    top = Path(root).resolve() if root is not None else None
     if isinstance(robot, RobotSources | Mapping):
         data = robot.model_dump(exclude_defaults=True) if isinstance(robot, RobotSources) else robot
         base = Path(base_dir).resolve()
         key: tuple[Any, ...] = ("inline", str(base), json.dumps(data, sort_keys=True, default=str))
-        build = lambda: _build_inline(dict(data), base, args)  # noqa: E731
+        build = lambda: _build_inline(dict(data), base, args, top)  # noqa: E731
     else:
         path = resolve_config_path(robot if isinstance(robot, Path) else str(robot))
         key = ("file", str(path))
-        build = lambda: _build_file(path, args)  # noqa: E731
-    key = (*key, tuple(sorted(args.items())))
+        build = lambda: _build_file(path, args, top)  # noqa: E731
+    key = (*key, tuple(sorted(args.items())), str(top))
     with _lock:
         model = _cache.get(key)
         if model is None:
@@ -120,19 +129,21 @@ def clear_cache() -> None:
         _cache.clear()
 
 
-def _build_file(path: Path, xacro_args: dict[str, str]) -> RobotModel:
+def _build_file(path: Path, xacro_args: dict[str, str], root: Path | None) -> RobotModel:
     report = Reporter(path)
     sources.parse_config(report)
-    return _build(report, dict(report.doc.data), path.parent, path, None, xacro_args)
+    return _build(report, dict(report.doc.data), path.parent, path, None, xacro_args, root)
 
 
-def _build_inline(data: dict[str, Any], base_dir: Path, xacro_args: dict[str, str]) -> RobotModel:
+def _build_inline(
+    data: dict[str, Any], base_dir: Path, xacro_args: dict[str, str], root: Path | None
+) -> RobotModel:
     where = data.get("moveit_config") or data.get("urdf")
     anchor = (base_dir / where).resolve() if isinstance(where, str) else base_dir
     report = Reporter(anchor)
     config = sources.validate_config(report, data)
     absolute = _absolute_sources(config, base_dir, xacro_args)
-    return _build(report, data, base_dir, anchor, absolute, xacro_args)
+    return _build(report, data, base_dir, anchor, absolute, xacro_args, root)
 
 
 def _absolute_sources(
@@ -160,9 +171,10 @@ def _build(
     config_path: Path,
     inline: dict[str, Any] | None,
     xacro_args: dict[str, str],
+    root: Path | None = None,
 ) -> RobotModel:
     """Read, check and build one robot; every problem found is raised at once."""
-    config, files, info, srdf, urdf_path = _gather(report, raw, base_dir, xacro_args)
+    config, files, info, srdf, urdf_path = _gather(report, raw, base_dir, xacro_args, root)
     package_dirs = [str(resources.share_dir())]
     model = sources.build_model(report, urdf_path)
     joint_names = [model.names[j] for j in range(1, model.njoints) if model.joints[j].nq > 0]
@@ -232,20 +244,27 @@ def merged_config(
 
 
 def _gather(
-    report: Reporter, raw: dict[str, Any], base_dir: Path, xacro_args: dict[str, str]
+    report: Reporter,
+    raw: dict[str, Any],
+    base_dir: Path,
+    xacro_args: dict[str, str],
+    root: Path | None = None,
 ) -> tuple[RobotConfig, RobotFiles, UrdfInfo, SrdfContent, Path]:
     """Find, expand and read every file of a robot; the merged config (problems raised)."""
     given = sources.validate_config(report, raw)
-    files = find_files(report, given, base_dir, xacro_args)
+    files = find_files(report, given, base_dir, xacro_args, root)
     report.raise_if_any()
     assert files is not None  # else reported above
     expand = bool(given.package_dirs or given.moveit_config) and mentions_packages(files.urdf)
     urdf_path = expanded_urdf(report, files, expand)
-    info = sources.load_urdf_info(report, urdf_path, [str(resources.share_dir())])
+    _refuse_outside(report, files, root)
+    allowed = None if root is None else [root, resources.share_dir(), *files.packages.values()]
+    info = sources.load_urdf_info(report, urdf_path, [str(resources.share_dir())], allowed)
     srdf = SrdfContent("")
     if files.srdf is not None:
-        root, locate = srdf_root(report, files)
-        srdf = read_srdf_content(root, files.srdf, info, locate)
+        element, locate = srdf_root(report, files)
+        _refuse_outside(report, files, root)
+        srdf = read_srdf_content(element, files.srdf, info, locate)
         srdf.data = {k: v for k, v in srdf.data.items() if k in given.from_srdf}
     limits = read_joint_limits(files.joint_limits) if files.joint_limits else JointLimitsContent()
     for values in limits.data.values():  # mimic joints follow their primary's limits
@@ -265,6 +284,20 @@ def _gather(
             merged.setdefault(key, value)
     config = sources.validate_config(report, merged)
     return config, files, info, srdf, urdf_path
+
+
+def _refuse_outside(report: Reporter, files: RobotFiles, root: Path | None) -> None:
+    """Raise when a xacro include of a user's robot left the root (and its packages)."""
+    if root is None:
+        return
+    for path in outside(files, root):
+        report.error(
+            ("urdf",),
+            f"xacro include {quote(str(path), 200)} is outside the root {quote(str(root), 200)} "
+            "and the robot's package folders; a robot config given by the task may only "
+            "name files inside them",
+        )
+    report.raise_if_any()
 
 
 def read_description(name: str) -> str:

@@ -15,8 +15,11 @@ from taskc.robot.config import PackageFile, RobotConfig
 from taskc.robot.diagnostics import Reporter
 from taskc.robot.urdf import UrdfInfo, read_urdf
 from taskc.robot.xmlread import XmlProblem, parse_xml_file
+from taskc.safetext import quote
 from taskc.spec.diagnostics import simple_message
+from taskc.spec.files import FileRefused, confine, inside
 from taskc.spec.loader import load_yaml
+from taskc.spec.meshes import mesh_problem
 from taskc.spec.source import YamlPath
 
 
@@ -52,11 +55,26 @@ def validate_config(report: Reporter, data: dict[str, Any]) -> RobotConfig:
 
 
 def resolve_file(
-    report: Reporter, ref: str | PackageFile | None, at: YamlPath, kind: str, base_dir: Path
+    report: Reporter,
+    ref: str | PackageFile | None,
+    at: YamlPath,
+    kind: str,
+    base_dir: Path,
+    root: Path | None = None,
 ) -> Path | None:
-    """The file a config names (relative to ``base_dir``, or in a data package)."""
+    """The file a config names (relative to ``base_dir``, or in a data package).
+
+    With ``root`` (a user's robot config, see :func:`taskc.robot.loader.load_robot`), a
+    path must stay inside it, as a task's includes do; it is refused before it is read.
+    """
     if ref is None:
         return None
+    if root is not None and isinstance(ref, str):
+        try:
+            confine(ref, str(base_dir), str(root))
+        except FileRefused as refused:
+            report.error(at, f"{kind} file {quote(ref)}: it {refused}")
+            return None
     if isinstance(ref, PackageFile):
         if ref.package not in resources.KNOWN_PACKAGES:
             report.error(
@@ -78,8 +96,18 @@ def resolve_file(
     return candidate
 
 
-def load_urdf_info(report: Reporter, urdf_path: Path, package_dirs: list[str]) -> UrdfInfo:
-    """Read the URDF's structure and check that every mesh path resolves."""
+def load_urdf_info(
+    report: Reporter, urdf_path: Path, package_dirs: list[str], allowed: list[Path] | None = None
+) -> UrdfInfo:
+    """Read the URDF's structure and check that every mesh file exists and looks loadable.
+
+    Args:
+        report: Where problems go.
+        urdf_path: The URDF (expanded, when it was xacro).
+        package_dirs: Where ``package://`` meshes are looked up.
+        allowed: For a user's robot: the folders its mesh files must be in (the root
+            and the package folders); None for a bundled robot.
+    """
     try:
         parse_xml_file(urdf_path)  # refuse DTDs and entities before anything else reads it
         info = read_urdf(urdf_path)
@@ -92,6 +120,17 @@ def load_urdf_info(report: Reporter, urdf_path: Path, package_dirs: list[str]) -
         report.fail(urdf_path, f"invalid URDF XML: {exc}", line, col + 1)
     for mesh in info.meshes:
         problem = resources.uri_problem(mesh.filename, urdf_path.parent, package_dirs)
+        if problem is None:
+            found = resources.resolve_uri(mesh.filename, urdf_path.parent, package_dirs)
+            assert found is not None  # else uri_problem says why
+            if allowed is not None and not any(inside(str(found), str(a)) for a in allowed):
+                problem = (
+                    f"mesh file {quote(mesh.filename, 200)} is outside the root and the "
+                    "robot's package folders; a robot config given by the task may only "
+                    "name files inside them"
+                )
+            else:
+                problem = mesh_problem(str(found))
         if problem is not None:
             report.file_error(urdf_path, problem, mesh.line, mesh.column, f"link '{mesh.link}'")
     report.raise_if_any()
