@@ -70,9 +70,9 @@ def find_files(
         report, sources.joint_limits, ("joint_limits",), "joint limits", base_dir, root
     )
     roots = [(base_dir / p).resolve() for p in sources.package_dirs]
-    for k, root in enumerate(roots):
-        if not root.is_dir():
-            report.error(("package_dirs", k), f"package folder not found: {root}; fix the path")
+    for k, folder in enumerate(roots):
+        if not folder.is_dir():
+            report.error(("package_dirs", k), f"package folder not found: {folder}; fix the path")
     if sources.moveit_config is not None:
         package = (base_dir / sources.moveit_config).resolve()
         config = package / "config"

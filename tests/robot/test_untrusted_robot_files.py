@@ -164,3 +164,22 @@ def test_a_robot_mesh_outside_the_root_is_refused(folder: Path) -> None:
         "'file:///etc/passwd' is outside the root and the robot's package folders; a robot "
         "config given by the task may only name files inside them"
     ]
+
+
+def test_a_moveit_package_file_symlinked_out_of_the_root_is_refused(tmp_path: Path) -> None:
+    data = ROOT / "tests" / "data" / "moveit"
+    ws = tmp_path / "ws"
+    shutil.copytree(data, ws)
+    urdf = ws / "mini_moveit_config" / "config" / "mini_arm.urdf.xacro"
+    outside = tmp_path / "outside.urdf.xacro"
+    shutil.move(urdf, outside)
+    urdf.symlink_to(outside)
+    (ws / "task.yaml").write_text(
+        "task: t\nrobot:\n  moveit_config: ./mini_moveit_config\n  package_dirs: [.]\n"
+        "stages:\n  - current_state: start\n"
+    )
+    result = _validate(ws)
+    assert result.returncode == 1
+    assert result.stdout.splitlines() == [
+        f"task.yaml:3:3: error: robot.urdf: urdf file '{urdf}' is outside the root"
+    ]
