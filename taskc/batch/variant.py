@@ -59,9 +59,10 @@ def preload(task_path: str | os.PathLike[str]) -> None:
     from taskc.errors import TaskcError
     from taskc.robot import load_robot
     from taskc.spec import load_task
+    from taskc.spec.trust import plugins_trusted
 
     try:
-        loaded = load_task(task_path)
+        loaded = load_task(task_path, trust_plugins=plugins_trusted(running=True))
         base_dir = loaded.directory or "."
         load_robot(robot_source(loaded.spec.robot, base_dir), base_dir=base_dir)
     except TaskcError:
