@@ -12,8 +12,29 @@ from taskc.scene import PlanningScene
 FloatArray = NDArray[np.float64]
 
 
+MAX_DENSE_STATES = 1_000_000
+"""The most interpolated states one motion may need (~70 MB for a 9-joint robot).
+
+A real motion within its joint limits needs a few thousand; a file whose
+waypoints are far apart (a doctored or damaged one) would otherwise make the
+check allocate without bound.
+"""
+
+
+class TooDense(ValueError):
+    """A motion whose waypoints are too far apart to check densely.
+
+    Attributes:
+        count: The interpolated states it would need.
+    """
+
+    def __init__(self, count: float) -> None:
+        super().__init__(f"{count:.3g} dense states")
+        self.count = count
+
+
 def densify(
-    times: FloatArray, states: FloatArray, max_steps: FloatArray
+    times: FloatArray, states: FloatArray, max_steps: FloatArray, limit: int = MAX_DENSE_STATES
 ) -> tuple[FloatArray, FloatArray]:
     """Waypoints plus linearly interpolated states, no joint moving more than its step.
 
@@ -21,14 +42,21 @@ def densify(
         times: Waypoint times, shape ``(N,)``.
         states: Full robot states at the waypoints, shape ``(N, nq)``.
         max_steps: Largest motion per joint between two returned states, ``(nq,)``.
+        limit: The most states to return.
 
     Returns:
         Times ``(M,)`` and states ``(M, nq)``, the waypoints included, in order.
+
+    Raises:
+        TooDense: More than ``limit`` states would be needed.
     """
     if len(states) < 2:
         return times.copy(), states.copy()
-    steps = np.abs(np.diff(states, axis=0)) / max_steps
-    counts = np.maximum(1, np.ceil(np.max(steps, axis=1)).astype(int))
+    steps = np.ceil(np.max(np.abs(np.diff(states, axis=0)) / max_steps, axis=1))
+    total = float(np.sum(np.maximum(steps, 1.0))) + 1.0
+    if not total <= limit:  # NaN too
+        raise TooDense(total)
+    counts = np.maximum(1, steps.astype(int))
     out_t = [times[:1]]
     out_q = [states[:1]]
     for i, n in enumerate(counts):

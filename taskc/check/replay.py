@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from taskc.check.collisions import CollisionTracker, densify
+from taskc.check.collisions import MAX_DENSE_STATES, CollisionTracker, TooDense, densify
 from taskc.check.motion import (
     Issue,
     JointLimits,
@@ -268,13 +268,25 @@ class _Replay:
         states[:, idx] = positions
         # Each dense state's place along the waypoints (k at waypoint k), then its time.
         waypoints = np.arange(len(times), dtype=float)
-        dense_s, dense_q = densify(waypoints, states, self.max_steps)
-        dense_t = np.interp(dense_s, waypoints, times)
-        issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
-        if segment.path_constraints is not None:
-            issues += constraint_issues(
-                segment.path_constraints, scene.with_state(q), idx, dense_s, dense_t, dense_q
+        try:
+            dense_s, dense_q = densify(waypoints, states, self.max_steps)
+        except TooDense as error:
+            issues.append(
+                (
+                    None,
+                    "collision",
+                    f"not checked for collisions: its waypoints are {error.count:.3g} dense-check "
+                    f"steps apart in all (at most {MAX_DENSE_STATES:,}); no real motion moves "
+                    "that far",
+                )
             )
+        else:
+            dense_t = np.interp(dense_s, waypoints, times)
+            issues += [(t, "collision", m) for t, m in tracker.check(scene, dense_t, dense_q)]
+            if segment.path_constraints is not None:
+                issues += constraint_issues(
+                    segment.path_constraints, scene.with_state(q), idx, dense_s, dense_t, dense_q
+                )
         if self.expected is not None:
             issues += self._against_task(segment, scene.with_state(q), idx, states)
         if segment.cartesian_speed_limit is not None and timed:

@@ -140,3 +140,24 @@ def test_a_fifo_a_directory_and_deep_nesting_are_errors(tmp_path):
         with pytest.raises(ConfigError) as error:
             check_solution_file(tmp_path / name)
         assert [str(d) for d in error.value.diagnostics] == [f"{tmp_path / name}: error: {message}"]
+
+
+def test_waypoints_far_apart_are_a_finding_not_an_unbounded_allocation(pick_data, tmp_path):
+    import resource
+
+    doc = json.loads(json.dumps(pick_data))
+    segment = next(s for s in doc["solutions"][0]["segments"] if s.get("points"))
+    segment["points"][-1]["positions"][0] = 1e12  # a damaged file: 10^12 rad away
+    path = tmp_path / "solution.json"
+    path.write_text(json.dumps(doc), encoding="utf-8")
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    report = check_solution_file(path)
+    grown_mb = (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss - before) / 1024
+    assert not report.ok
+    assert any(
+        "not checked for collisions: its waypoints are " in line
+        and "dense-check steps apart in all (at most 1,000,000); no real motion moves that far"
+        in line
+        for line in report.lines()
+    ), report.lines()
+    assert grown_mb < 200
