@@ -88,7 +88,13 @@ class Builder:
         self.robot = load_robot(robot_source(spec.robot, base_dir), base_dir=base_dir)
         q = self.robot.state(convert.state(spec.start)) if spec.start is not None else None
         self.start_scene = build_scene(
-            self.robot, spec.scene, q, path=("scene",), base_dir=self.base_dir, locate=self.locate
+            self.robot,
+            spec.scene,
+            q,
+            path=("scene",),
+            base_dir=self.base_dir,
+            locate=self.locate,
+            held=spec.held_at_start(),
         )
         self.solvers: dict[str, Any] = {}
         for name in spec.planners:

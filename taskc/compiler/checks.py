@@ -19,7 +19,7 @@ from taskc.errors import Diagnostic, RobotConfigError, unknown_name
 from taskc.robot.config import RobotSources
 from taskc.spec.geometry import Direction, IkFrameSpec, JointState, Pose
 from taskc.spec.properties import PropertiesSpec
-from taskc.spec.scene import SceneSpec
+from taskc.spec.scene import HeldObjects, SceneSpec
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode
 from taskc.spec.stages.scene_ops import ModifySceneSpec
@@ -300,21 +300,27 @@ class Checker:
         if isinstance(spec, ModifySceneSpec):
             self.modify_scene(path, spec)
 
-    def scene(self, path: Path, scene: SceneSpec) -> None:
-        """The frames of a scene's object poses, and that the objects can be placed."""
+    def scene(
+        self, path: Path, scene: SceneSpec, held: tuple[Path, HeldObjects] | None = None
+    ) -> None:
+        """The frames of a scene's object poses, that they can be placed, the links holding some.
+
+        ``held``: the objects held and the path of their mapping (default: the scene's own).
+        """
         _, problems = scene.placement()
         for name, obj in scene.objects.items():
             if name in problems:
                 self.err((*path, "objects", name, "pose", "frame"), problems[name])
             else:
                 self.pose((*path, "objects", name, "pose"), obj.pose)
-        for name, held in scene.attached.items():
-            where = (*path, "attached", name)
-            if isinstance(held, str):
-                self.link(where, held, objects=False)
+        at, objects = held if held is not None else ((*path, "attached"), scene.attached)
+        for name, entry in objects.items():
+            where = (*at, name)
+            if isinstance(entry, str):
+                self.link(where, entry, objects=False)
                 continue
-            self.link((*where, "link"), held.link, objects=False)
-            for i, link in enumerate(held.touch_links):
+            self.link((*where, "link"), entry.link, objects=False)
+            for i, link in enumerate(entry.touch_links):
                 self.link((*where, "touch_links", i), link, objects=False)
         for i, pair in enumerate(scene.allowed_collisions):
             for j, name in enumerate(pair):
@@ -415,7 +421,7 @@ def check_robot_names(task: LoadedTask) -> list[Diagnostic]:
     if spec.start is not None:
         checker.state(("start",), spec.start)
     checker.properties(("properties",), spec.properties)
-    checker.scene(("scene",), spec.scene)
+    checker.scene(("scene",), spec.scene, spec.held_at_start())
     for name, planner in spec.planners.items():
         link = getattr(getattr(planner, "cartesian", planner), "cartesian_speed_limited_link", None)
         if isinstance(link, str):

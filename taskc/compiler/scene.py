@@ -21,7 +21,7 @@ from taskc.errors import ConfigError, Diagnostic
 from taskc.scene import PlanningScene, SceneError
 from taskc.scene.objects import CollisionObject
 from taskc.scene.shapes import Box, Cylinder, Mesh, Shape, Sphere
-from taskc.spec.scene import SceneObject, SceneSpec
+from taskc.spec.scene import HeldObjects, SceneObject, SceneSpec
 from taskc.spec.source import YamlPath
 
 Locate = Callable[[YamlPath, str], Diagnostic]
@@ -114,6 +114,7 @@ def build_scene(
     path: YamlPath,
     base_dir: str | Path,
     locate: Locate,
+    held: tuple[YamlPath, HeldObjects] | None = None,
 ) -> PlanningScene:
     """The planning scene of a scene spec at joint state ``q``.
 
@@ -124,6 +125,8 @@ def build_scene(
         path: Where the scene is in the task file, e.g. ``("scene",)``.
         base_dir: The directory relative mesh paths are resolved against.
         locate: Makes a located diagnostic (``LoadedTask.diagnostic``).
+        held: The objects held at the start and the path of their mapping
+            (``TaskSpec.held_at_start``); default: the scene's own ``attached``.
 
     Raises:
         ConfigError: Every object that cannot be placed, each at its node.
@@ -135,24 +138,32 @@ def build_scene(
         raise ConfigError([locate(path, str(exc))]) from None
     if spec is not None:
         scene = _place(scene, spec, (*path, "objects"), Path(base_dir), errors)
-        scene = _hold(scene, spec, path, errors)
+        where, objects = held if held is not None else ((*path, "attached"), spec.attached)
+        scene = _hold(scene, objects, where, errors)
+        scene = _allow_listed(scene, spec, path, errors)
     errors.raise_if_any()
     return scene
 
 
-def _hold(scene: PlanningScene, spec: SceneSpec, path: YamlPath, errors: _Errors) -> PlanningScene:
-    """Attach the objects held at the start (where they are), then allow the listed contacts.
-
-    Wildcard pairs are applied first, as ``allow_all`` drops explicit entries.
-    """
-    for name, held in spec.attached.items():
-        link, touch = (held, ()) if isinstance(held, str) else (held.link, held.touch_links)
+def _hold(
+    scene: PlanningScene, held: HeldObjects, path: YamlPath, errors: _Errors
+) -> PlanningScene:
+    """Attach the objects held at the start, where they are (``path``: their mapping)."""
+    for name, entry in held.items():
+        link, touch = (entry, ()) if isinstance(entry, str) else (entry.link, entry.touch_links)
         if name not in scene.objects:
-            continue  # it could not be placed: reported there
+            continue  # not a scene object (validate says so), or it could not be placed
         try:
             scene = scene.attach(name, link, touch)
         except SceneError as exc:
-            errors.add((*path, "attached", name), str(exc))
+            errors.add((*path, name), str(exc))
+    return scene
+
+
+def _allow_listed(
+    scene: PlanningScene, spec: SceneSpec, path: YamlPath, errors: _Errors
+) -> PlanningScene:
+    """Allow the listed contacts; wildcard pairs first, as ``allow_all`` drops explicit entries."""
     pairs = sorted(enumerate(spec.allowed_collisions), key=lambda item: ANY not in item[1])
     for i, (first, second) in pairs:
         expanded = [

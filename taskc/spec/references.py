@@ -1,4 +1,4 @@
-"""Checks inside one task file: planner and template references, unused properties.
+"""Checks inside one task file: planner, template and held-object references, unused properties.
 
 They need no robot, so they run with the schema; robot names and interface
 directions are checked by later passes registered the same way.
@@ -11,6 +11,7 @@ from collections.abc import Iterator, Mapping
 from taskc.errors import Diagnostic, unknown_name
 from taskc.spec import registry
 from taskc.spec.properties import INHERITABLE, PropertiesSpec
+from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode
 from taskc.spec.stages.containers import UseSpec
 from taskc.spec.validate import LoadedTask, register_check
@@ -113,5 +114,39 @@ def check_unused_properties(task: LoadedTask) -> Iterator[Diagnostic]:
                 (*path, "properties", name),
                 f"property '{name}' is not read by any stage below it",
                 severity="warning",
+                key=True,
+            )
+
+
+def _line_of(task: LoadedTask, path: YamlPath) -> str:
+    """``line N`` of a key in the task file, ``FILE:N`` in an included file."""
+    mark = task.locate(path, key=True)
+    return f"line {mark.line}" if mark.file == task.marks.file else f"{mark.file}:{mark.line}"
+
+
+@register_check
+def check_held_at_start(task: LoadedTask) -> Iterator[Diagnostic]:
+    """Objects held at the start are given once, and each is an object of the scene."""
+    spec = task.spec
+    path, held = spec.held_at_start()
+    if path[0] != "start":
+        return  # the scene's own check covers scene.attached
+    if spec.scene.attached:
+        yield task.diagnostic(
+            path,
+            "the objects held at the start are given twice, under start.attached "
+            f"({_line_of(task, path)}) and scene.attached "
+            f"({_line_of(task, ('scene', 'attached'))}); give them in one place, "
+            "preferably start.attached",
+            key=True,
+        )
+    objects = spec.scene.objects
+    for name in held:
+        if name not in objects:
+            known = ", ".join(sorted(objects)) or "none"
+            yield task.diagnostic(
+                (*path, name),
+                f"attached object '{name}' is not an object of the scene (objects: {known}); "
+                "define it under scene.objects with its pose at the start state",
                 key=True,
             )

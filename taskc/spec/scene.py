@@ -81,16 +81,21 @@ class AttachedSpec(SpecModel):
     )
 
 
+HeldObjects = dict[Name, Name | AttachedSpec]
+"""Objects held at the start, by name: the link holding each, or ``{link, touch_links}``."""
+
+
 class SceneSpec(SpecModel):
     """The start scene: collision objects by name, the ones held, allowed contacts."""
 
     objects: dict[Name, SceneObject] = Field(
         default_factory=dict, description="Collision objects by name."
     )
-    attached: dict[Name, Name | AttachedSpec] = Field(
+    attached: HeldObjects = Field(
         default_factory=dict,
         description="Objects of 'objects' held by the robot at the start, where they are: "
-        "{object: link} or {object: {link, touch_links}} (MoveIt's attached objects).",
+        "{object: link} or {object: {link, touch_links}} (MoveIt's attached objects); "
+        "in a task file, 'start: {attached: ...}' says the same.",
     )
     allowed_collisions: list[Annotated[tuple[Name, Name], Len(2, 2)]] = Field(
         default_factory=list,

@@ -25,12 +25,12 @@ from taskc.spec.fields import (
     spec_error,
     tag,
 )
-from taskc.spec.geometry import RobotState
 from taskc.spec.planners import PlannerSpec
 from taskc.spec.properties import PropertiesSpec
-from taskc.spec.scene import SceneSpec
+from taskc.spec.scene import HeldObjects, SceneSpec
 from taskc.spec.source import YamlPath
 from taskc.spec.stages.base import StageNode
+from taskc.spec.start import StartSpec, StartState
 
 if TYPE_CHECKING:
     Stage: TypeAlias = StageNode
@@ -107,10 +107,11 @@ class TaskSpec(SpecModel):
         default_factory=SceneSpec,
         description="World objects, or the path of a scene file (relative to this file).",
     )
-    start: RobotState | None = Field(
+    start: StartState | None = Field(
         default=None,
-        description="The start state: named state(s) or {joints: {name: value}} "
-        "(default: the robot's default state).",
+        description="The start state: named state(s), or {named, joints: {name: value}, "
+        "attached: {object: link}} with the objects held from the start on "
+        "(default: the robot's default state, holding nothing).",
     )
     properties: PropertiesSpec = Field(
         default_factory=PropertiesSpec,
@@ -158,6 +159,21 @@ class TaskSpec(SpecModel):
             if not _MODULE_PATH.fullmatch(name):
                 raise spec_error(f"'{name}' is not a Python module name (e.g. my_package.stages)")
         return value
+
+    def held_at_start(self) -> tuple[YamlPath, HeldObjects]:
+        """The objects held at the start, and where they are written.
+
+        ``start: {attached: ...}`` if given, else the scene's ``attached`` (giving
+        both is an error of ``taskc validate``). The start scene is built from this
+        one value, and every error about it points into it.
+
+        Returns:
+            The YAML path of the mapping (``start.attached`` or ``scene.attached``)
+            and the held objects by name.
+        """
+        if isinstance(self.start, StartSpec) and self.start.attached:
+            return ("start", "attached"), self.start.attached
+        return ("scene", "attached"), self.scene.attached
 
     def walk(self) -> Iterator[tuple[YamlPath, StageNode]]:
         """Every stage of the task (templates first, then the stage tree), with its YAML path."""

@@ -1,4 +1,4 @@
-# expect: 10:8: start: expected a named state, a list of named states, or {joints: {name: value}}, got 5
+# expect: 10:8: start: expected a named state, a list of named states, or {named, joints, attached}, got 5
 # start is a named state, a list of them, or joints
 task: t
 robot: panda
