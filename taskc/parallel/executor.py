@@ -39,9 +39,11 @@ __all__ = ["ProcessExecutor", "default_jobs"]
 _POLL_S = 0.05
 """How often a wait for a result looks at Ctrl-C and the deadline."""
 
-_DEPTH = 2
-"""Jobs a worker holds at most: the one it computes and the next, waiting in its pipe, so
-that it never idles while the scheduler is busy."""
+_DEPTH = 1
+"""Jobs a worker holds at most. With 2 (the next job waiting in its pipe, so that a worker
+never idles while the scheduler is busy) the search was slower on 2 cores (2026-12-22,
+``bench/bench_parallel.py``: first solution 0.49×, 10 solutions 0.97× of serial, against
+0.75× and 1.3× with 1): a job the scheduler needs then waits behind a guessed one."""
 
 _QUEUED_BYTES = 48 * 1024
 """A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
