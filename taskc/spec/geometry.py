@@ -204,7 +204,8 @@ class JointState(SpecModel):
     )
 
 
-def _state_kind(value: Any) -> str | None:
+def state_kind(value: Any) -> str | None:
+    """The tag of a robot state written as a name, a list of names or a mapping."""
     if isinstance(value, str):
         return "named"
     if isinstance(value, list | tuple):
@@ -219,7 +220,7 @@ RobotState = Annotated[
     | Annotated[Names, tag("several")]
     | Annotated[JointState, tag("joints")],
     discriminator(
-        _state_kind,
+        state_kind,
         "robot_state_type",
         "a named state, a list of named states, or {joints: {name: value}}",
     ),

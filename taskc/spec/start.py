@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Self
+from typing import Annotated, Self
 
 from pydantic import Field, model_validator
 
 from taskc.spec.fields import Name, Names, Number, discriminator, spec_error, tag
-from taskc.spec.geometry import JointState
+from taskc.spec.geometry import JointState, state_kind
 from taskc.spec.scene import HeldObjects
 
 
@@ -31,22 +31,12 @@ class StartSpec(JointState):
         return self
 
 
-def _start_kind(value: Any) -> str | None:
-    if isinstance(value, str):
-        return "named"
-    if isinstance(value, list | tuple):
-        return "several"
-    if isinstance(value, dict):
-        return "mapping"
-    return None
-
-
 StartState = Annotated[
     Annotated[Name, tag("named")]
     | Annotated[Names, tag("several")]
-    | Annotated[StartSpec, tag("mapping")],
+    | Annotated[StartSpec, tag("joints")],
     discriminator(
-        _start_kind,
+        state_kind,
         "robot_state_type",
         "a named state, a list of named states, or {named, joints, attached}",
     ),
