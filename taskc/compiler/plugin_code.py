@@ -15,7 +15,7 @@ from collections.abc import Iterator
 from taskc.errors import Diagnostic
 from taskc.safetext import quote
 from taskc.spec.stages.unchecked import UncheckedStageSpec
-from taskc.spec.stages.wrappers import PredicateFilterSpec
+from taskc.spec.stages.wrappers import PredicateFilterSpec, predicate_module
 from taskc.spec.trust import TRUST_ENV, TRUST_FLAG, declared_entry_points
 from taskc.spec.validate import LoadedTask
 
@@ -38,7 +38,7 @@ def _sources(task: LoadedTask) -> str:
 
 def _module_predicate(stage: object) -> str | None:
     """The ``module:function`` a predicate filter names, or None for a built-in predicate."""
-    if isinstance(stage, PredicateFilterSpec) and ":" in stage.predicate:
+    if isinstance(stage, PredicateFilterSpec) and predicate_module(stage.predicate):
         return stage.predicate
     return None
 
@@ -57,7 +57,7 @@ def _untrusted(task: LoadedTask) -> Iterator[Diagnostic]:
             )
         predicate = _module_predicate(stage)
         if predicate is not None:
-            module = predicate.partition(":")[0]
+            module = predicate_module(predicate)
             yield task.diagnostic(
                 (*path, "predicate"),
                 f"predicate {quote(predicate)} was not checked: its module {quote(module)} is "

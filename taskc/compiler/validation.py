@@ -9,6 +9,7 @@ from typing import Any
 from taskc.errors import Diagnostic
 from taskc.spec.loader import load_yaml
 from taskc.spec.parameters import apply_parameters
+from taskc.spec.stages.wrappers import predicate_module
 from taskc.spec.trust import declared_entry_points, plugins_trusted
 from taskc.spec.validate import (
     Check,
@@ -132,7 +133,7 @@ def _has_code(data: Any) -> bool:
         if data.get("plugins"):
             return True
         predicate = data.get("predicate")
-        if isinstance(predicate, str) and ":" in predicate:
+        if isinstance(predicate, str) and predicate_module(predicate):
             return True
         return any(_has_code(value) for value in data.values())
     if isinstance(data, list):

@@ -76,6 +76,12 @@ BUILTIN_PREDICATES = {
 _CALLABLE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
 
 
+def predicate_module(predicate: str) -> str | None:
+    """The module a ``predicate:`` names (``module:function``), or None for a built-in one."""
+    module, sep, _ = predicate.partition(":")
+    return module if sep else None
+
+
 class PredicateFilterSpec(WrapperSpec):
     """Lets through only the child's solutions that satisfy a predicate (MTC PredicateFilter).
 
