@@ -4,11 +4,12 @@ The scheduler (MTC's, unchanged) keeps running in this process. Before each
 of its iterations the executor hands upcoming jobs of parallel-safe stages
 (IK per target, each motion from a state, each connect pair) to idle
 workers; when the scheduler reaches a job, the executor applies the worker's
-result — waiting for it if needed, or computing the job here when no worker
-has it and none is free. Because a parallel-safe job is a pure function of
-its inputs and the seed (:mod:`taskc.core.jobs`), the search finds the same
-solutions, in the same order, with any number of workers; the workers only
-change how soon each result is there.
+result — waiting for it if a worker is computing it, or computing the job
+here, at full priority, when no worker has it (the workers run niced).
+Because a parallel-safe job is a pure function of its inputs and the seed
+(:mod:`taskc.core.jobs`), the search finds the same solutions, in the same
+order, with any number of workers; the workers only change how soon each
+result is there.
 
 Workers are forked (the task's tree, robot and collision worlds are then
 shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
@@ -111,7 +112,6 @@ class ProcessExecutor:
         self._workers: list[_Worker] = []
         self._pending: dict[Any, _Pending] = {}
         self._by_id: dict[int, tuple[Any, _Pending]] = {}
-        self._urgent: list[tuple[Any, _Pending]] = []
         self._consumed: dict[Any, Job] = {}  # keeps ids of consumed jobs from being reused
         self._next_id = 0
         self._tokens = WorldTokens()
@@ -177,7 +177,6 @@ class ProcessExecutor:
         self._pending.clear()
         self._handed_out.clear()
         self._by_id.clear()
-        self._urgent.clear()
 
     @property
     def worker_pids(self) -> list[int]:
@@ -201,26 +200,23 @@ class ProcessExecutor:
     def run(self, stage: Stage, job: Job) -> None:
         """Apply ``job``'s result to ``stage``: a worker's, or one computed here.
 
-        A job no worker has yet goes to the next free worker, ahead of every
-        job computed in advance; the scheduler waits for it (feeding the other
-        workers meanwhile) rather than compute it itself, so that no worker idles
-        while this process is busy. Only when no worker is left does it compute
-        here.
+        A result that is there is applied; a job a worker is computing is waited
+        for (feeding the other workers meanwhile). A job no worker has is
+        computed here at once: the workers run at a lower priority
+        (:data:`taskc.parallel.worker.WORKER_NICENESS`), so the job the search
+        needs next runs as fast as in a serial search while the workers compute
+        the guessed ones on what is left of the cores.
         """
         key = job.key(stage)
         pending = self._pending.get(key)
         if pending is None:
-            if not any(w.alive for w in self._workers):
-                self._consumed[key] = job
-                self.jobs_local += 1
-                stage.execute_job(job)
-                return
-            pending = _Pending(stage, job, None)
-            self._add(key, pending)
-            self._urgent.append((key, pending))
+            self._consumed[key] = job
             self._fill()
+            self.jobs_local += 1
+            stage.execute_job(job)
+            return
         while pending.reply is None and not pending.failed:
-            if pending.worker is None and not any(w.alive for w in self._workers):
+            if pending.worker is None or not pending.worker.alive:
                 pending.failed = True
                 break
             self._check_stop()
@@ -285,15 +281,7 @@ class ProcessExecutor:
         return True
 
     def _fill(self) -> None:
-        """Top up the workers: first the jobs the scheduler waits for, then upcoming ones."""
-        while self._urgent:
-            worker = self._least_busy()
-            if worker is None:
-                return
-            key, pending = self._urgent[0]
-            if not self._submit(worker, pending, key):
-                return  # too large to queue: it waits for an idle worker
-            self._urgent.pop(0)
+        """Top up the idle workers with the upcoming jobs no one has yet."""
         worker = self._least_busy()
         if worker is None:
             return
