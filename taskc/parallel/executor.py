@@ -40,11 +40,12 @@ __all__ = ["ProcessExecutor", "default_jobs"]
 _POLL_S = 0.05
 """How often a wait for a result looks at Ctrl-C and the deadline."""
 
-_DEPTH = 1
-"""Jobs a worker holds at most. With 2 (the next job waiting in its pipe, so that a worker
-never idles while the scheduler is busy) the search was slower on 2 cores (2026-12-22,
-``bench/bench_parallel.py``: first solution 0.49×, 10 solutions 0.97× of serial, against
-0.75× and 1.3× with 1): a job the scheduler needs then waits behind a guessed one."""
+_DEPTH = 2
+"""Jobs a worker holds at most: the one it computes and the next, waiting in its pipe, so
+that a worker never idles while the scheduler is busy. A waiting job the scheduler
+needs is not waited for: it is computed here at once (:meth:`ProcessExecutor.run`).
+(Before the scheduler computed such jobs itself, 2 was measured slower than 1 on 2 cores,
+2026-12-22: the needed job waited behind a guessed one.)"""
 
 _QUEUED_BYTES = 48 * 1024
 """A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
@@ -75,6 +76,12 @@ class _Pending:
     worker: _Worker | None
     reply: bytes | None = None
     failed: bool = False
+    job_id: int = -1
+
+    def queued(self) -> bool:
+        """Whether the job waits in its worker's pipe behind another (not started yet)."""
+        worker = self.worker
+        return worker is not None and self.job_id in worker.in_flight[1:]
 
 
 class ProcessExecutor:
@@ -201,14 +208,17 @@ class ProcessExecutor:
         """Apply ``job``'s result to ``stage``: a worker's, or one computed here.
 
         A result that is there is applied; a job a worker is computing is waited
-        for (feeding the other workers meanwhile). A job no worker has is
-        computed here at once: the workers run at a lower priority
-        (:data:`taskc.parallel.worker.WORKER_NICENESS`), so the job the search
-        needs next runs as fast as in a serial search while the workers compute
-        the guessed ones on what is left of the cores.
+        for (feeding the other workers meanwhile). A job no worker has, or one
+        still waiting in a worker's pipe, is computed here at once: the workers
+        run at a lower priority (:data:`taskc.parallel.worker.WORKER_NICENESS`),
+        so the job the search needs next runs as fast as in a serial search while
+        the workers compute the guessed ones on what is left of the cores.
         """
         key = job.key(stage)
         pending = self._pending.get(key)
+        if pending is not None and pending.reply is None and pending.queued():
+            self._withdraw(key, pending)  # not started: computed here at once
+            pending = None
         if pending is None:
             self._consumed[key] = job
             self._fill()
@@ -244,6 +254,13 @@ class ProcessExecutor:
         self._pending[key] = pending
         self._handed_out[id(pending.stage)] += 1
 
+    def _withdraw(self, key: Any, pending: _Pending) -> None:
+        """Forget a handed-out job: its worker's reply, when it comes, is dropped."""
+        del self._pending[key]
+        self._handed_out[id(pending.stage)] -= 1
+        self._by_id.pop(pending.job_id, None)
+        self.jobs_wasted += 1
+
     def _least_busy(self) -> _Worker | None:
         """The live worker with the fewest jobs, if it can take one more."""
         free = [w for w in self._workers if w.alive and len(w.in_flight) < _DEPTH]
@@ -278,6 +295,7 @@ class ProcessExecutor:
         worker.known = known
         worker.in_flight.append(job_id)
         self._by_id[job_id] = (key, pending)
+        pending.job_id = job_id
         return True
 
     def _fill(self) -> None:
