@@ -4,12 +4,11 @@ The scheduler (MTC's, unchanged) keeps running in this process. Before each
 of its iterations the executor hands upcoming jobs of parallel-safe stages
 (IK per target, each motion from a state, each connect pair) to idle
 workers; when the scheduler reaches a job, the executor applies the worker's
-result — waiting for it if a worker is computing it, or computing the job
-here, at full priority, when no worker has it (the workers run niced).
-Because a parallel-safe job is a pure function of its inputs and the seed
-(:mod:`taskc.core.jobs`), the search finds the same solutions, in the same
-order, with any number of workers; the workers only change how soon each
-result is there.
+result — waiting for it if needed, or computing the job here when no worker
+has it and none is free. Because a parallel-safe job is a pure function of
+its inputs and the seed (:mod:`taskc.core.jobs`), the search finds the same
+solutions, in the same order, with any number of workers; the workers only
+change how soon each result is there.
 
 Workers are forked (the task's tree, robot and collision worlds are then
 shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
@@ -40,12 +39,11 @@ __all__ = ["ProcessExecutor", "default_jobs"]
 _POLL_S = 0.05
 """How often a wait for a result looks at Ctrl-C and the deadline."""
 
-_DEPTH = 2
-"""Jobs a worker holds at most: the one it computes and the next, waiting in its pipe, so
-that a worker never idles while the scheduler is busy. A waiting job the scheduler
-needs is not waited for: it is computed here at once (:meth:`ProcessExecutor.run`).
-(Before the scheduler computed such jobs itself, 2 was measured slower than 1 on 2 cores,
-2026-12-22: the needed job waited behind a guessed one.)"""
+_DEPTH = 1
+"""Jobs a worker holds at most. With 2 (the next job waiting in its pipe, so that a worker
+never idles while the scheduler is busy) the search was slower on 2 cores (2026-12-22,
+``bench/bench_parallel.py``: first solution 0.49×, 10 solutions 0.97× of serial, against
+0.75× and 1.3× with 1): a job the scheduler needs then waits behind a guessed one."""
 
 _QUEUED_BYTES = 48 * 1024
 """A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
@@ -76,12 +74,6 @@ class _Pending:
     worker: _Worker | None
     reply: bytes | None = None
     failed: bool = False
-    job_id: int = -1
-
-    def queued(self) -> bool:
-        """Whether the job waits in its worker's pipe behind another (not started yet)."""
-        worker = self.worker
-        return worker is not None and self.job_id in worker.in_flight[1:]
 
 
 class ProcessExecutor:
@@ -119,6 +111,7 @@ class ProcessExecutor:
         self._workers: list[_Worker] = []
         self._pending: dict[Any, _Pending] = {}
         self._by_id: dict[int, tuple[Any, _Pending]] = {}
+        self._urgent: list[tuple[Any, _Pending]] = []
         self._consumed: dict[Any, Job] = {}  # keeps ids of consumed jobs from being reused
         self._next_id = 0
         self._tokens = WorldTokens()
@@ -184,6 +177,7 @@ class ProcessExecutor:
         self._pending.clear()
         self._handed_out.clear()
         self._by_id.clear()
+        self._urgent.clear()
 
     @property
     def worker_pids(self) -> list[int]:
@@ -207,26 +201,26 @@ class ProcessExecutor:
     def run(self, stage: Stage, job: Job) -> None:
         """Apply ``job``'s result to ``stage``: a worker's, or one computed here.
 
-        A result that is there is applied; a job a worker is computing is waited
-        for (feeding the other workers meanwhile). A job no worker has, or one
-        still waiting in a worker's pipe, is computed here at once: the workers
-        run at a lower priority (:data:`taskc.parallel.worker.WORKER_NICENESS`),
-        so the job the search needs next runs as fast as in a serial search while
-        the workers compute the guessed ones on what is left of the cores.
+        A job no worker has yet goes to the next free worker, ahead of every
+        job computed in advance; the scheduler waits for it (feeding the other
+        workers meanwhile) rather than compute it itself, so that no worker idles
+        while this process is busy. Only when no worker is left does it compute
+        here.
         """
         key = job.key(stage)
         pending = self._pending.get(key)
-        if pending is not None and pending.reply is None and pending.queued():
-            self._withdraw(key, pending)  # not started: computed here at once
-            pending = None
         if pending is None:
-            self._consumed[key] = job
+            if not any(w.alive for w in self._workers):
+                self._consumed[key] = job
+                self.jobs_local += 1
+                stage.execute_job(job)
+                return
+            pending = _Pending(stage, job, None)
+            self._add(key, pending)
+            self._urgent.append((key, pending))
             self._fill()
-            self.jobs_local += 1
-            stage.execute_job(job)
-            return
         while pending.reply is None and not pending.failed:
-            if pending.worker is None or not pending.worker.alive:
+            if pending.worker is None and not any(w.alive for w in self._workers):
                 pending.failed = True
                 break
             self._check_stop()
@@ -253,13 +247,6 @@ class ProcessExecutor:
     def _add(self, key: Any, pending: _Pending) -> None:
         self._pending[key] = pending
         self._handed_out[id(pending.stage)] += 1
-
-    def _withdraw(self, key: Any, pending: _Pending) -> None:
-        """Forget a handed-out job: its worker's reply, when it comes, is dropped."""
-        del self._pending[key]
-        self._handed_out[id(pending.stage)] -= 1
-        self._by_id.pop(pending.job_id, None)
-        self.jobs_wasted += 1
 
     def _least_busy(self) -> _Worker | None:
         """The live worker with the fewest jobs, if it can take one more."""
@@ -295,11 +282,18 @@ class ProcessExecutor:
         worker.known = known
         worker.in_flight.append(job_id)
         self._by_id[job_id] = (key, pending)
-        pending.job_id = job_id
         return True
 
     def _fill(self) -> None:
-        """Top up the idle workers with the upcoming jobs no one has yet."""
+        """Top up the workers: first the jobs the scheduler waits for, then upcoming ones."""
+        while self._urgent:
+            worker = self._least_busy()
+            if worker is None:
+                return
+            key, pending = self._urgent[0]
+            if not self._submit(worker, pending, key):
+                return  # too large to queue: it waits for an idle worker
+            self._urgent.pop(0)
         worker = self._least_busy()
         if worker is None:
             return

@@ -13,7 +13,6 @@ import signal
 import time
 import traceback
 from collections.abc import Sequence
-from contextlib import suppress
 from multiprocessing.connection import Connection
 
 from taskc.core.jobs import Job, capturing
@@ -24,7 +23,7 @@ from taskc.parallel.wire import dump_reply, load_job
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 
-__all__ = ["WORKER_NICENESS", "one_thread_numerics", "serve"]
+__all__ = ["one_thread_numerics", "serve"]
 
 
 def one_thread_numerics() -> None:
@@ -37,15 +36,6 @@ def one_thread_numerics() -> None:
 
     threadpool_limits(limits=1)
 
-
-WORKER_NICENESS = 10
-"""How much lower a worker's CPU priority is than the scheduler's (``nice`` steps).
-
-A worker computes jobs the search may need later; the scheduler computes the job
-it needs now. At niceness 10 Linux gives a runnable scheduler about nine tenths of
-a core that it shares with a worker, so the search's own next step is never
-slowed down by the guesses, and the workers still have every core the scheduler
-leaves idle."""
 
 _PARENT_CHECK_S = 1.0
 """How often an idle worker checks that the scheduler still runs."""
@@ -70,8 +60,6 @@ def serve(
     for other in inherited:
         other.close()
     one_thread_numerics()
-    with suppress(OSError):
-        os.nice(WORKER_NICENESS)
     parent = os.getppid()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the scheduler's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)

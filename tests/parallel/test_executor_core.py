@@ -207,19 +207,3 @@ def test_close_ends_the_workers_and_detaches() -> None:
 def test_jobs_must_be_positive() -> None:
     with pytest.raises(ValueError, match="jobs must be at least 1, not 0"):
         ProcessExecutor(_pick_place_like(), None, 0)
-
-
-def test_workers_run_at_a_lower_priority_than_the_scheduler() -> None:
-    """The scheduler computes the job the search needs now; the workers only guess ahead."""
-    from taskc.parallel.worker import WORKER_NICENESS
-
-    ours = os.getpriority(os.PRIO_PROCESS, 0)
-    with ProcessExecutor(_pick_place_like(), None, 2) as executor:
-        niceness: list[int] = []
-        for _ in range(200):  # until both workers have started (they lower their own)
-            niceness = [os.getpriority(os.PRIO_PROCESS, pid) for pid in executor.worker_pids]
-            if all(n != ours for n in niceness):
-                break
-            time.sleep(0.05)
-    assert niceness == [min(ours + WORKER_NICENESS, 19)] * 2
-    assert os.getpriority(os.PRIO_PROCESS, 0) == ours
