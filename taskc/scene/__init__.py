@@ -4,7 +4,7 @@ A :class:`PlanningScene` is a snapshot: joint state, world objects, attached
 objects and an allowed-collision matrix (ACM). Every edit returns a new scene
 that shares the robot model and, when the set of object names and shapes is
 unchanged, the collision world (one pinocchio ``GeometryModel`` with the robot
-and the objects, and a ``DynamicAABBTree`` broadphase manager)::
+and the objects, and a broadphase manager, ``taskc.scene.world``)::
 
     import numpy as np
     import pinocchio as pin
@@ -44,7 +44,7 @@ API (exact signatures in the classes):
     ``forbid_all(names)``, ``with_acm(acm)``;
   - collision: ``is_valid(q=None) -> bool`` (the hot path: one broadphase
     check), ``are_valid(states, threads=1) -> ndarray[bool]`` and
-    ``all_valid(states, threads=1) -> bool`` (one batched call),
+    ``all_valid(states, threads=1) -> bool`` (batches),
     ``colliding_pairs(q=None) -> list[tuple[str, str]]``,
     ``contacts(q=None) -> list[Contact]``, ``checked_pairs()``,
     ``min_distance(q=None, include="all") -> Clearance`` (``"all"``,

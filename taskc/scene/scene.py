@@ -301,9 +301,9 @@ class PlanningScene:
     def are_valid(self, states: FloatArray, threads: int = 1) -> BoolArray:
         """Collision-free verdict of each row of ``states`` (shape ``(N, nq)``).
 
-        One call into pinocchio for the whole batch, on ``threads`` OpenMP
-        threads; cheaper per state than a loop of :meth:`is_valid` from about
-        two threads on.
+        With ``threads`` above 1, one call into pinocchio for the whole batch on
+        that many OpenMP threads; else a loop over the world's manager in one
+        function (:meth:`taskc.scene.world.CollisionWorld.collide_batch`).
         """
         return ~self._collide_batch(states, threads, stop_at_first=False)
 

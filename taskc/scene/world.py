@@ -21,6 +21,15 @@ FloatMatrix = NDArray[np.float64]
 GeometryKey = tuple[tuple[str, Shape], ...]
 """The geometry set a world is built for: ``(object name, shape)`` sorted by name."""
 
+#: Worlds with at most this many geometries use coal's naive broadphase (every
+#: pair's AABBs tested, no tree to update), larger ones a dynamic AABB tree.
+#: Measured on the Panda (17 geometries) plus N small boxes, CPU time per
+#: state over random states: 19 geometries naive 12.5 µs, tree 21.2 µs; 59:
+#: 25.5 against 39.0 µs; 99: 48.5 against 58.8 µs (a batch on the tree pool:
+#: 47.4 µs). On the free states of planned Panda trajectories: naive 6.4 µs,
+#: tree pool 8.3 µs.
+NAIVE_BROADPHASE_UP_TO = 64
+
 
 class RobotLike(Protocol):
     """What the scene needs of a robot (``taskc.robot.RobotModel`` provides it)."""
@@ -58,6 +67,9 @@ class Binding:
 
 class CollisionWorld:
     """Robot and object geometry in one GeometryModel, with a broadphase manager.
+
+    The manager is coal's naive one (all pairs of AABBs) up to
+    :data:`NAIVE_BROADPHASE_UP_TO` geometries, else a dynamic AABB tree.
 
     A world depends only on the robot and on the set of object names and
     shapes, so every scene with that set shares it: poses, attachments and the
@@ -111,9 +123,14 @@ class CollisionWorld:
         self.data = model.createData()
         self.frame_data = model.createData()
         self.geometry_data = geometry.createData()
-        self.manager = pin.BroadPhaseManager_DynamicAABBTreeCollisionManager(
-            model, geometry, self.geometry_data
+        self.naive = geometry.ngeoms <= NAIVE_BROADPHASE_UP_TO
+        """Whether the manager is the naive one (single-threaded batches loop over it)."""
+        manager_type = (
+            pin.BroadPhaseManager_NaiveCollisionManager
+            if self.naive
+            else pin.BroadPhaseManager_DynamicAABBTreeCollisionManager
         )
+        self.manager = manager_type(model, geometry, self.geometry_data)
         self.aabbs: list[Any] = [obj.getAABB() for obj in self.manager.getCollisionObjects()]
         """World AABB of every geometry (live views, updated by each broadphase check)."""
         self.bound: Binding | None = None
@@ -241,6 +258,9 @@ class CollisionWorld:
     ) -> BoolArray:
         """Collision flags of many states at once, on a pool of ``threads`` managers.
 
+        With one thread and the naive manager, the states are checked in a loop
+        over :attr:`manager` instead (cheaper per state than the tree pool).
+
         Args:
             binding: The scene's binding.
             states: Joint states, shape ``(N, nq)``.
@@ -251,6 +271,8 @@ class CollisionWorld:
         if len(states) == 0:
             return np.zeros(0, dtype=bool)
         self.bind(binding)
+        if threads <= 1 and self.naive:
+            return self._collide_loop(states, stop_at_first)
         pool = self._pool
         if pool is None or pool.size() < threads:
             pool = pin.BroadPhaseManagerPool_DynamicAABBTreeCollisionManager(
@@ -272,6 +294,18 @@ class CollisionWorld:
             self._pool_bound = binding
         flags = pin.computeCollisionsInParallel(threads, pool, states.T, True, stop_at_first)
         return np.asarray(flags, dtype=bool)
+
+    def _collide_loop(self, states: FloatMatrix, stop_at_first: bool) -> BoolArray:
+        """Collision flags of ``states`` (already bound), one call per state."""
+        flags = np.zeros(len(states), dtype=bool)
+        collide = pin.computeCollisions
+        model, data, manager = self.model, self.data, self.manager
+        for k, q in enumerate(states):
+            if collide(model, data, manager, q, True):
+                flags[k] = True
+                if stop_at_first:
+                    break
+        return flags
 
 
 class WorldCache:

@@ -9,9 +9,9 @@ from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
 
-#: ``path(s, order)``: positions (order 0) or their ``order``-th derivative with
-#: respect to the path parameter, shape ``(len(s), dof)``.
-GeometricPath = Callable[[FloatArray, int], FloatArray]
+#: ``path(s)``: positions and their first and second derivatives with respect
+#: to the path parameter at ``s``, each of shape ``(len(s), dof)``.
+GeometricPath = Callable[[FloatArray], tuple[FloatArray, FloatArray, FloatArray]]
 
 
 class TimeProfile:
@@ -68,10 +68,9 @@ class TimeProfile:
         # x is linear in s on the interval; interpolate so that x is exact at gridpoints.
         f = (s - self.gridpoints[k]) / (self.gridpoints[k + 1] - self.gridpoints[k])
         x = np.maximum((1.0 - f) * self.speed_squared[k] + f * self.speed_squared[k + 1], 0.0)
-        dq = self._path(s, 1)
-        q = self._path(s, 0)
+        q, dq, ddq = self._path(s)
         qd = dq * np.sqrt(x)[:, np.newaxis]
-        qdd = self._path(s, 2) * x[:, np.newaxis] + dq * self.path_acceleration[k][:, np.newaxis]
+        qdd = ddq * x[:, np.newaxis] + dq * self.path_acceleration[k][:, np.newaxis]
         return q, qd, qdd
 
     def sample(self, t: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:

@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from taskc.robot.trajectory import JointTrajectory
+from taskc.timing.cubic import CubicPath
 from taskc.timing.limits import LIMIT_MARGIN, check_limits, limit_vector
 from taskc.timing.profile import TimeProfile
 
@@ -206,16 +207,13 @@ def time_parameterize(
     vlim = np.where(moving, vmax, 1.0)
     alim = np.where(moving, amax, 1.0)
 
-    ta, tc, talgo = _import_toppra()
+    _, tc, talgo = _import_toppra()
     # Thin dense input first (the spline needs knots only where the path bends),
     # then split where the spline strays; both errors together stay in tolerance.
     corners, thinning_error = thin_polyline(waypoints, SIMPLIFY_FRACTION * path_tolerance)
     if max_segment is not None:
         corners = densify_polyline(corners, max_segment)
-    dense, knots, spline = _fit_spline(ta, corners, path_tolerance - thinning_error)
-
-    def path(s: FloatArray, order: int) -> FloatArray:
-        return np.asarray(spline(s, order), dtype=float).reshape(len(s), dof)
+    dense, knots, spline = _fit_spline(corners, path_tolerance - thinning_error)
 
     grid = initial_gridpoints(knots, min_gridpoints)
     profile: TimeProfile | None = None
@@ -229,7 +227,7 @@ def time_parameterize(
             return failure(
                 f"TOPPRA found no feasible time parameterization on {len(grid)} gridpoints"
             )
-        profile = TimeProfile(path, grid, speed_squared)
+        profile = TimeProfile(spline.derivatives, grid, speed_squared)
         need = _slowdown_per_interval(profile, vlim, alim, moving)
         bad = need > REFINE_THRESHOLD
         if not bad.any() or round_ == REFINE_ROUNDS:
@@ -323,35 +321,31 @@ def densify_polyline(waypoints: FloatArray, max_segment: float) -> FloatArray:
 
 
 def _fit_spline(
-    ta: Any, waypoints: FloatArray, tolerance: float
-) -> tuple[FloatArray, FloatArray, Any]:
+    waypoints: FloatArray, tolerance: float
+) -> tuple[FloatArray, FloatArray, CubicPath]:
     """A cubic spline through the waypoints, split where it strays from the polyline.
 
     Returns:
         The waypoints the spline passes through, their path parameters (chord
-        length) and the ``toppra.SplineInterpolator``.
+        length) and the spline (toppra's ``SplineInterpolator``'s, in numpy).
     """
-    from scipy.interpolate import CubicSpline  # type: ignore[import-untyped]
-
     points = waypoints
     fractions = np.linspace(0.0, 1.0, 2 * CHECK_SAMPLES + 1)[1:-1]
     for round_ in range(DENSIFY_ROUNDS + 1):
         knots = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
-        # The spline toppra's SplineInterpolator fits (not-a-knot), without the two
-        # derivative splines it also builds: those are only needed once, at the end.
-        spline = CubicSpline(knots, points, bc_type="not-a-knot")
-        s = (knots[:-1, np.newaxis] + np.diff(knots)[:, np.newaxis] * fractions).ravel()
-        line = _polyline_at(points, knots, s)
-        deviation = np.abs(np.asarray(spline(s), dtype=float).reshape(line.shape) - line).max(
-            axis=1
-        )
-        split = deviation.reshape(len(knots) - 1, -1).max(axis=1) > tolerance
+        spline = CubicPath(knots, points)
+        # Spline minus polyline at the fractions of every interval: (intervals, F, dof).
+        c3, c2, c1 = spline.coefficients[:, :, np.newaxis]
+        tau = np.diff(knots)[:, np.newaxis, np.newaxis] * fractions[:, np.newaxis]
+        chord = np.diff(points, axis=0)[:, np.newaxis] * fractions[:, np.newaxis]
+        deviation = np.abs(((c3 * tau + c2) * tau + c1) * tau - chord)
+        split = deviation.max(axis=(1, 2)) > tolerance
         if not split.any() or round_ == DENSIFY_ROUNDS:
             break
         middles = 0.5 * (points[:-1][split] + points[1:][split])
         order = np.concatenate([np.arange(len(points)), np.flatnonzero(split) + 0.5])
         points = np.vstack([points, middles])[np.argsort(order, kind="stable")]
-    return points, knots, ta.SplineInterpolator(knots, points)
+    return points, knots, spline
 
 
 def initial_gridpoints(knots: FloatArray, min_gridpoints: int) -> FloatArray:
