@@ -199,10 +199,11 @@ def resample(timing: TimingResult, max_step: float) -> JointTrajectory:
         counts = np.maximum(1, np.ceil(spans / max_step - 1e-9)).astype(np.int64)
         if np.all(counts == 1):
             break
-        pieces = [
-            times[k] + (times[k + 1] - times[k]) * np.arange(n) / n for k, n in enumerate(counts)
-        ]
-        times = np.concatenate([*pieces, times[-1:]])
+        # Interval k gets times[k] + (times[k + 1] - times[k]) * j / counts[k], j < counts[k].
+        interval = np.repeat(np.arange(len(counts)), counts)
+        j = np.arange(len(interval)) - np.repeat(np.cumsum(counts) - counts, counts)
+        step = (times[1:] - times[:-1])[interval] * j / counts[interval]
+        times = np.concatenate([times[interval] + step, times[-1:]])
         q = timing.sample(times)[0]
     if len(times) == traj.num_points:
         return traj

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import OrderedDict
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import Literal
@@ -467,7 +468,7 @@ def _planning_scene(
     idx = np.asarray(spec.joint_indices)
     q = start.copy()
     for fraction in PADDING_STEPS:
-        padded = padded_scene(scene, padding * fraction, spec.links)
+        padded = _padded(scene, padding * fraction, spec.links)
         if padded is scene:
             return scene
         valid = True
@@ -479,6 +480,50 @@ def _planning_scene(
         if valid:
             return padded
     return scene
+
+
+#: Padded scenes kept by :func:`_padded` (the requests of one task use a few).
+PADDED_CACHE_SIZE = 8
+
+_padded_cache: OrderedDict[tuple[object, ...], PlanningScene | None] = OrderedDict()
+
+
+def _padded(scene: PlanningScene, padding: float, links: tuple[str, ...]) -> PlanningScene:
+    """``padded_scene(scene, padding, links)``, built once per geometry and reused.
+
+    A padded scene depends on the robot, the objects, the attached objects,
+    the ACM, the padding and the links, not on the state; building it (and its
+    collision pair decisions) took a few per cent of a Panda request. Scenes
+    are immutable and share these parts, so the key is their identity; the
+    key holds them, so an id is not reused while its entry lives.
+    """
+    parts = (scene.robot, scene.objects, scene.attached, scene.acm)
+    key = (*(_Identity(part) for part in parts), padding, tuple(links))
+    if key in _padded_cache:
+        _padded_cache.move_to_end(key)
+        padded = _padded_cache[key]
+    else:
+        built = padded_scene(scene, padding, links)
+        padded = None if built is scene else built
+        _padded_cache[key] = padded
+        while len(_padded_cache) > PADDED_CACHE_SIZE:
+            _padded_cache.popitem(last=False)
+    return scene if padded is None else padded.with_state(scene.q)
+
+
+class _Identity:
+    """A dictionary key that compares its object by identity."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: object) -> None:
+        self.value = value
+
+    def __hash__(self) -> int:
+        return id(self.value)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, _Identity) and other.value is self.value
 
 
 def _projects(settings: OmplSettings, constraints: list[BoundPathConstraint]) -> bool:

@@ -19,13 +19,13 @@ Deterministic for a given generator state, and bounded by a time budget.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 
 import numpy as np
 
 from taskc.solvers.base import FloatArray
-from taskc.solvers.dense_check import subdivide
 
 SegmentCheck = Callable[[FloatArray], bool]
 """Validity of all states of a dense segment ``(M, dof)`` at once."""
@@ -62,15 +62,37 @@ def shortcut_path(
     deadline = time.perf_counter() + time_budget_s
 
     def segment_ok(a: FloatArray, b: FloatArray) -> bool:
-        dense, _ = subdivide(np.vstack([a, b]), weights, max_link_step)
-        return all_valid(dense[1:-1])
+        return all_valid(segment_interior(a, b, weights, max_link_step))
 
     points = _reduce_vertices(np.asarray(path, dtype=float), segment_ok)
+    cumulative = _cumulative(points, weights)
     for _ in range(attempts):
         if len(points) < 3 or time.perf_counter() > deadline:
             break
-        points = _random_shortcut(points, segment_ok, weights, rng)
+        shorter = _random_shortcut(points, cumulative, segment_ok, weights, rng)
+        if shorter is not None:
+            points = shorter
+            cumulative = _cumulative(points, weights)
     return points
+
+
+def segment_interior(
+    a: FloatArray, b: FloatArray, weights: FloatArray, max_link_step: float
+) -> FloatArray:
+    """The states strictly between ``a`` and ``b`` at which a segment is checked.
+
+    The inner rows of :func:`~taskc.solvers.dense_check.subdivide` of the two
+    states (the same values), without its bookkeeping for many segments.
+    """
+    count = max(1, math.ceil(float(np.abs(b - a) @ weights) / max_link_step - 1e-9))
+    fraction = np.arange(1, count) / count
+    return np.asarray(a + (b - a) * fraction[:, np.newaxis], dtype=float)
+
+
+def _cumulative(path: FloatArray, weights: FloatArray) -> FloatArray:
+    """Weighted arc length at each waypoint."""
+    lengths = np.abs(np.diff(path, axis=0)) @ weights
+    return np.concatenate([[0.0], np.cumsum(lengths)])
 
 
 def _reduce_vertices(
@@ -90,28 +112,27 @@ def _reduce_vertices(
 
 def _random_shortcut(
     path: FloatArray,
+    cumulative: FloatArray,
     segment_ok: Callable[[FloatArray, FloatArray], bool],
     weights: FloatArray,
     rng: np.random.Generator,
-) -> FloatArray:
-    lengths = np.abs(np.diff(path, axis=0)) @ weights
-    cumulative = np.concatenate([[0.0], np.cumsum(lengths)])
+) -> FloatArray | None:
+    """``path`` with one random shortcut, or None when the attempt fails."""
     total = float(cumulative[-1])
     if total <= 0:
-        return path
+        return None
     u, v = np.sort(rng.uniform(0.0, total, 2))
-    ia = int(np.searchsorted(cumulative, u, side="right") - 1)
-    ib = int(np.searchsorted(cumulative, v, side="right") - 1)
-    ia = min(ia, len(path) - 2)
-    ib = min(ib, len(path) - 2)
+    last = len(path) - 2
+    ia = min(int(np.searchsorted(cumulative, u, side="right") - 1), last)
+    ib = min(int(np.searchsorted(cumulative, v, side="right") - 1), last)
     if ia == ib:
-        return path
+        return None
     a = _point(path, cumulative, ia, u)
     b = _point(path, cumulative, ib, v)
     old = (cumulative[ia + 1] - u) + (cumulative[ib] - cumulative[ia + 1]) + (v - cumulative[ib])
     new = float(np.abs(b - a) @ weights)
     if new >= old - 1e-12 or not segment_ok(a, b):
-        return path
+        return None
     return np.vstack([path[: ia + 1], a, b, path[ib + 1 :]])
 
 
