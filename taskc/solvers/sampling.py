@@ -502,13 +502,14 @@ def _padded(scene: PlanningScene, padding: float, links: tuple[str, ...]) -> Pla
     if key in _padded_cache:
         _padded_cache.move_to_end(key)
         padded = _padded_cache[key]
-    else:
-        built = padded_scene(scene, padding, links)
-        padded = None if built is scene else built
-        _padded_cache[key] = padded
-        while len(_padded_cache) > PADDED_CACHE_SIZE:
-            _padded_cache.popitem(last=False)
-    return scene if padded is None else padded.with_state(scene.q)
+        return scene if padded is None else padded.with_state(scene.q)
+    # Returned as it is, so that its first query computes the pair decisions that
+    # every later ``with_state`` of it shares.
+    built = padded_scene(scene, padding, links)
+    _padded_cache[key] = None if built is scene else built
+    while len(_padded_cache) > PADDED_CACHE_SIZE:
+        _padded_cache.popitem(last=False)
+    return built
 
 
 class _Identity:

@@ -228,7 +228,9 @@ def time_parameterize(
                 f"TOPPRA found no feasible time parameterization on {len(grid)} gridpoints"
             )
         profile = TimeProfile(spline.derivatives, grid, speed_squared)
-        need = _slowdown_per_interval(profile, vlim, alim, moving)
+        s_check, k_check = profile.dense_samples(CHECK_SAMPLES)
+        q_check, qd_check, qdd_check = profile.at_path(s_check, k_check)
+        need = _slowdown_per_interval(qd_check, qdd_check, vlim, alim, moving)
         bad = need > REFINE_THRESHOLD
         if not bad.any() or round_ == REFINE_ROUNDS:
             break
@@ -237,9 +239,7 @@ def time_parameterize(
     slowdown = max(1.0, float(need.max()))
     if slowdown > 1.0:
         profile = profile.slowed(slowdown * (1.0 + 1e-9))
-
-    s_check, k_check = profile.dense_samples(CHECK_SAMPLES)
-    q_check, qd_check, qdd_check = profile.at_path(s_check, k_check)
+        q_check, qd_check, qdd_check = profile.at_path(s_check, k_check)
     velocity_ratio = _ratio(qd_check, vlim, moving)
     acceleration_ratio = _ratio(qdd_check, alim, moving)
     deviation = float(np.abs(q_check - _polyline_at(dense, knots, s_check)).max()) + thinning_error
@@ -404,11 +404,17 @@ def _constraints(tc: Any, vlim: FloatArray, alim: FloatArray) -> list[Any]:
 
 
 def _slowdown_per_interval(
-    profile: TimeProfile, vlim: FloatArray, alim: FloatArray, moving: NDArray[np.bool_]
+    qd: FloatArray,
+    qdd: FloatArray,
+    vlim: FloatArray,
+    alim: FloatArray,
+    moving: NDArray[np.bool_],
 ) -> FloatArray:
-    """Per grid interval, the uniform slow-down that brings its dense samples within limits."""
-    s, k = profile.dense_samples(CHECK_SAMPLES)
-    _, qd, qdd = profile.at_path(s, k)
+    """Per grid interval, the uniform slow-down that brings its dense samples within limits.
+
+    ``qd`` and ``qdd`` are the profile's velocities and accelerations at its
+    :meth:`~taskc.timing.profile.TimeProfile.dense_samples` (``CHECK_SAMPLES``).
+    """
     v = (np.abs(qd[:, moving]) / vlim[moving]).max(axis=1)
     a = (np.abs(qdd[:, moving]) / alim[moving]).max(axis=1)
     need = np.maximum(v, np.sqrt(a))
