@@ -1,10 +1,12 @@
 """Benchmark: OMPL RRTConnect around a box and a 10 cm Cartesian approach on the Panda.
 
 Targets (issue 5): OMPL median <= 15 ms including the dense validation;
-Cartesian 10 cm approach <= 20 ms. Every request runs the whole solver:
-planning, shortcutting, TOPPRA and the dense re-check; the breakdown shows each
-part, and "planning incl. dense check" is the total minus TOPPRA (owned by
-taskc.timing, benchmarked in bench_timing.py).
+Cartesian 10 cm approach <= 20 ms (issue 13: OMPL planning including the dense
+re-check <= 5 ms, the whole request including TOPPRA <= 10 ms). Every request
+runs the whole solver: planning, shortcutting, TOPPRA and the dense re-check;
+the breakdown shows each part (wall time), and "planning incl. dense check" is
+the total minus TOPPRA (owned by taskc.timing, benchmarked in bench_timing.py).
+The CPU medians (process time) are the figures to compare on a shared machine.
 
     python bench/bench_planning.py [--runs 50] [--seed 0] [--constraints]
 """
@@ -33,18 +35,20 @@ from taskc.solvers.sampling import OmplSettings, OmplSolver
 
 DOWN = np.diag([1.0, -1.0, -1.0])
 TIMERS: dict[str, float] = defaultdict(float)
+CPU_TIMERS: dict[str, float] = defaultdict(float)
 
 
 def timed(module: Any, name: str) -> None:
-    """Accumulate the wall time of ``module.name`` into ``TIMERS[name]``."""
+    """Accumulate the wall and CPU time of ``module.name`` into ``TIMERS`` and ``CPU_TIMERS``."""
     original: Callable[..., Any] = getattr(module, name)
 
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             return original(*args, **kwargs)
         finally:
             TIMERS[name] += time.perf_counter() - t0
+            CPU_TIMERS[name] += time.process_time() - c0
 
     setattr(module, name, wrapper)
 
@@ -107,14 +111,16 @@ def stats(
 def bench_ompl(scene: PlanningScene, pairs, seed: int) -> None:
     solver = OmplSolver()
     solver.plan(scene.with_state(pairs[0][0]), pairs[0][1], "panda_arm", rng=seed)  # warm-up
-    totals, without_timing, cpu, ok = [], [], [], 0
+    totals, without_timing, cpu, cpu_planning, ok = [], [], [], [], 0
     parts: dict[str, list[float]] = defaultdict(list)
     for i, (a, b) in enumerate(pairs):
         TIMERS.clear()
+        CPU_TIMERS.clear()
         t0, c0 = time.perf_counter(), time.process_time()
         result = solver.plan(scene.with_state(a), b, "panda_arm", 2.0, rng=seed + i)
         total = time.perf_counter() - t0
         cpu.append(time.process_time() - c0)
+        cpu_planning.append(cpu[-1] - CPU_TIMERS["time_parameterize"])
         ok += result.success
         if not result.success:
             print(f"    failed: {result.comment}")
@@ -123,7 +129,7 @@ def bench_ompl(scene: PlanningScene, pairs, seed: int) -> None:
         for key in ("plan_joint_path", "shortcut_path", "time_parameterize", "check_trajectory"):
             parts[key].append(TIMERS[key])
     runs = len(pairs)
-    stats("OMPL RRTConnect: planning incl. dense check", without_timing, ok, runs)
+    stats("OMPL RRTConnect: planning incl. dense check", without_timing, ok, runs, cpu_planning)
     stats("OMPL RRTConnect: + TOPPRA (whole request)", totals, ok, runs, cpu)
     print(
         "    breakdown (median ms): "
