@@ -194,6 +194,7 @@ def resample(timing: TimingResult, max_step: float) -> JointTrajectory:
         return traj
     times = traj.times
     q = traj.positions
+    sampled: tuple[FloatArray, FloatArray, FloatArray] | None = None
     for _ in range(RESAMPLE_ROUNDS):
         spans = np.abs(np.diff(q, axis=0)).max(axis=1)
         counts = np.maximum(1, np.ceil(spans / max_step - 1e-9)).astype(np.int64)
@@ -204,10 +205,11 @@ def resample(timing: TimingResult, max_step: float) -> JointTrajectory:
         j = np.arange(len(interval)) - np.repeat(np.cumsum(counts) - counts, counts)
         step = (times[1:] - times[:-1])[interval] * j / counts[interval]
         times = np.concatenate([times[interval] + step, times[-1:]])
-        q = timing.sample(times)[0]
-    if len(times) == traj.num_points:
+        sampled = timing.sample(times)
+        q = sampled[0]
+    if sampled is None:
         return traj
-    q, qd, qdd = timing.sample(times)
+    q, qd, qdd = sampled
     keep = np.searchsorted(times, traj.times)
     q[keep] = traj.positions
     if traj.velocities is not None:
