@@ -3,8 +3,9 @@
 OMPL's ``PathSimplifier`` calls the Python validity callback once per state and
 spends most of a Panda planning request on it. This simplifier does the two
 steps that matter for joint-space paths, checking every candidate segment with
-one batched call at the dense-check step (so an accepted shortcut is already
-valid at the resolution the final re-check uses):
+one batched call at a weighted step (``max_link_step``; the OMPL solver passes
+``shortcut_link_step``, coarser than the dense re-check's, which follows and
+has the last word):
 
 1. *vertex reduction* (string pulling): from each kept vertex, jump to the
    last vertex if the straight segment to it is valid, else try the vertex
