@@ -31,7 +31,7 @@ from taskc.core.jobs import Job, replay
 from taskc.core.stage import Preempted, Stage
 from taskc.core.task import Task
 from taskc.parallel.wire import WorldTokens, dump_job, load_reply
-from taskc.parallel.worker import serve
+from taskc.parallel.worker import numerics, serve
 from taskc.robot.model import RobotModel
 
 __all__ = ["ProcessExecutor", "default_jobs"]
@@ -141,6 +141,7 @@ class ProcessExecutor:
         stages = list(task.root.iter_stages())
         self._index = {id(s): i for i, s in enumerate(stages)}
         self._safe = [s for s in stages if s.parallel_safe]
+        numerics()  # found here once, not in every worker
         context = multiprocessing.get_context("fork")
         for _ in range(self.num_workers):
             ours, theirs = context.Pipe(duplex=True)

@@ -8,12 +8,14 @@ job names a stage by its index in the tree and brings its input states.
 
 from __future__ import annotations
 
+import functools
 import os
 import signal
 import time
 import traceback
 from collections.abc import Sequence
 from multiprocessing.connection import Connection
+from typing import Any
 
 from taskc.core.jobs import Job, capturing
 from taskc.core.stage import Stage
@@ -23,7 +25,20 @@ from taskc.parallel.wire import dump_reply, load_job
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 
-__all__ = ["one_thread_numerics", "serve"]
+__all__ = ["numerics", "one_thread_numerics", "serve"]
+
+
+@functools.cache
+def numerics() -> Any:
+    """The BLAS and OpenMP libraries loaded in this process (a ``ThreadpoolController``).
+
+    Finding them searches the loaded libraries (6 ms, 20–30 ms in a just-forked
+    worker competing for the cores); the scheduler finds them once, before it
+    forks, and its workers inherit the answer.
+    """
+    from threadpoolctl import ThreadpoolController
+
+    return ThreadpoolController()
 
 
 def one_thread_numerics() -> None:
@@ -32,9 +47,7 @@ def one_thread_numerics() -> None:
     Idle BLAS threads spin; with a pool of them in every worker on every core the
     workers slow each other down (measured: each job took 1.5× as long).
     """
-    from threadpoolctl import threadpool_limits
-
-    threadpool_limits(limits=1)
+    numerics().limit(limits=1)
 
 
 _PARENT_CHECK_S = 1.0

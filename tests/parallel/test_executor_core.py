@@ -7,6 +7,7 @@ import os
 import signal
 import time
 from collections.abc import Callable
+from typing import Any
 
 import pytest
 
@@ -207,3 +208,34 @@ def test_close_ends_the_workers_and_detaches() -> None:
 def test_jobs_must_be_positive() -> None:
     with pytest.raises(ValueError, match="jobs must be at least 1, not 0"):
         ProcessExecutor(_pick_place_like(), None, 0)
+
+
+def _numeric_threads_after_limit(queue: Any) -> None:
+    from threadpoolctl import threadpool_info
+
+    from taskc.parallel.worker import one_thread_numerics
+
+    one_thread_numerics()
+    queue.put([info["num_threads"] for info in threadpool_info()])
+
+
+def test_a_worker_limits_blas_and_openmp_to_one_thread_and_the_scheduler_keeps_its_own() -> None:
+    import multiprocessing
+
+    import numpy  # noqa: F401  (its BLAS is one of the libraries)
+    from threadpoolctl import threadpool_info
+
+    from taskc.parallel.worker import numerics
+
+    before = [info["num_threads"] for info in threadpool_info()]
+    if max(before, default=1) == 1:
+        pytest.skip("the numeric libraries run on one thread here anyway (one core)")
+    numerics()  # what the executor does before it forks
+    context = multiprocessing.get_context("fork")
+    queue = context.Queue()
+    child = context.Process(target=_numeric_threads_after_limit, args=(queue,))
+    child.start()
+    threads = queue.get(timeout=60)
+    child.join(timeout=60)
+    assert threads and set(threads) == {1}
+    assert [info["num_threads"] for info in threadpool_info()] == before
