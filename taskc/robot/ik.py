@@ -11,11 +11,19 @@ every step. An attempt that stops improving for a few iterations is abandoned ea
 restarted from a uniformly random configuration: from random seeds, restarts are cheaper
 than trying to rescue a seed stuck at a joint limit. The 6×6 system is solved with
 ``eigenpy.LDLT``, several times cheaper than ``numpy.linalg.solve`` at this size.
+
+A revolute joint whose limits span more than a full turn (the UR arms' ±2π) reaches the
+same pose at angles 2π apart. Each solution's such joints are moved to the value nearest
+the seed that is within the limits (``wrap_toward``), before the duplicate test: a random
+restart that lands a turn away from the seed gives the seed's branch, not a second
+solution a full turn away that a planner would then have to unwind (MoveIt's IK plugins
+get the same effect by searching near the seed).
 """
 
 from __future__ import annotations
 
 import time
+import weakref
 from collections.abc import Callable
 
 import eigenpy
@@ -36,6 +44,58 @@ _DAMPING = 1e-4  # λ₀
 _ERROR_DAMPING = 0.1  # w
 _STALL_ITERATIONS = 5  # abandon an attempt after this many steps without a 10 % drop in eᵀe
 _MAX_ITERATIONS = 100  # per attempt
+_TURN = 2.0 * np.pi
+_ROUNDING = 1e-9  # limits written as ±3.14159265359 span a turn, not more
+#: Pinocchio's single-axis revolute joint models (continuous joints, nq = 2, are refused
+#: when the robot loads).
+_REVOLUTE = frozenset(
+    {"JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned"}
+)
+_WRAPPED: weakref.WeakKeyDictionary[RobotModel, NDArray[np.int64]] = weakref.WeakKeyDictionary()
+
+
+def wrapping_joints(robot: RobotModel) -> NDArray[np.int64]:
+    """State indices of the revolute joints whose limits span more than a full turn."""
+    found = _WRAPPED.get(robot)
+    if found is None:
+        model = robot.model
+        found = np.array(
+            [
+                joint.idx_q
+                for joint in model.joints[1:]
+                if joint.nq == 1
+                and joint.shortname() in _REVOLUTE
+                and robot.upper[joint.idx_q] - robot.lower[joint.idx_q] > _TURN + _ROUNDING
+            ],
+            dtype=np.int64,
+        )
+        _WRAPPED[robot] = found
+    return found
+
+
+def wrap_toward(
+    q: FloatArray,
+    reference: FloatArray,
+    indices: NDArray[np.int64],
+    lower: FloatArray,
+    upper: FloatArray,
+) -> None:
+    """Move ``q[indices]`` by whole turns to the values nearest ``reference`` within limits.
+
+    ``q`` is changed in place; ``lower`` and ``upper`` are the limits of the whole state.
+    A value with no other in-limit turn keeps its own.
+    """
+    if not len(indices):
+        return
+    values = q[indices]
+    turns = np.round((reference[indices] - values) / _TURN)
+    best = values.copy()
+    for shift in (-1.0, 0.0, 1.0):
+        moved = values + (turns + shift) * _TURN
+        inside = (moved >= lower[indices]) & (moved <= upper[indices])
+        closer = np.abs(moved - reference[indices]) < np.abs(best - reference[indices])
+        best = np.where(inside & closer, moved, best)
+    q[indices] = best
 
 
 def solution_distance(a: FloatArray, b: FloatArray) -> float:
@@ -87,7 +147,8 @@ def solve_ik(
 
     Returns:
         Full state vectors, in the order found, each within the joint limits and the
-        tolerances. Empty when none was found.
+        tolerances, joints with more than a full turn of range at the turn nearest the
+        seed (``wrap_toward``). Empty when none was found.
 
     Raises:
         RobotConfigError: For an unknown group or frame (a programming error, not a
@@ -112,6 +173,7 @@ def solve_ik(
         )
     base = robot.neutral() if seed is None else robot.clip(np.asarray(seed, dtype=float))
     tolerances = (position_tolerance, rotation_tolerance)
+    wrapped = np.intersect1d(wrapping_joints(robot), np.asarray(joint_indices, dtype=np.int64))
 
     solutions: list[FloatArray] = []
     deadline = time.perf_counter() + timeout
@@ -141,6 +203,7 @@ def solve_ik(
             deadline,
         ):
             continue
+        wrap_toward(q, base, wrapped, robot.lower, robot.upper)
         if any(solution_distance(q, s) < min_solution_distance for s in solutions):
             continue
         candidate = q.copy()

@@ -8,7 +8,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from taskc.robot import RobotModel, solution_distance, solve_ik
+from taskc.robot import RobotModel, load_robot, solution_distance, solve_ik
+from taskc.robot.ik import wrap_toward, wrapping_joints
 
 POS_TOL, ROT_TOL = 1e-4, 1e-3
 
@@ -181,3 +182,52 @@ def test_non_contiguous_group() -> None:
     assert solutions
     assert_reaches(baxter, solutions[0], "right_gripper", target)
     assert solutions[0][0] == baxter.neutral()[0]  # head_pan is not in the group
+
+
+def test_joints_with_more_than_a_turn_of_range() -> None:
+    ur5 = load_robot("ur5")
+    names = [ur5.joint_names[i] for i in wrapping_joints(ur5)]
+    # The elbow's limits are ±π (exactly one turn), the finger is prismatic.
+    assert names == [
+        "shoulder_pan_joint",
+        "shoulder_lift_joint",
+        "wrist_1_joint",
+        "wrist_2_joint",
+        "wrist_3_joint",
+    ]
+    assert len(wrapping_joints(load_robot("panda"))) == 0
+
+
+def test_wrap_toward_takes_the_turn_nearest_the_reference_within_limits() -> None:
+    lower, upper = np.full(3, -2 * np.pi), np.full(3, 2 * np.pi)
+    q = np.array([6.0, -0.5, 6.2])
+    wrap_toward(q, np.array([0.0, 6.0, -6.2]), np.arange(3), lower, upper)
+    # 6.2 - 4π would be nearer -6.2 but is outside the limits: -0.08 is the nearest inside.
+    np.testing.assert_allclose(q, [6.0 - 2 * np.pi, 2 * np.pi - 0.5, 6.2 - 2 * np.pi])
+
+
+def test_ur5_solutions_are_on_the_seed_s_turn() -> None:
+    """Random restarts land anywhere in ±2π; every solution comes back near the seed."""
+    ur5 = load_robot("ur5")
+    seed = ur5.state(["up", "close"])
+    target = ur5.fk(ur5.state("up") + np.r_[0.4, 0.3, -0.8, 0.2, 0.5, 0.3, 0.0], "tool0")
+    solutions = solve_ik(
+        ur5,
+        "manipulator",
+        "tool0",
+        target,
+        seed=seed,
+        rng=np.random.default_rng(3),
+        max_solutions=8,
+        max_attempts=200,
+        timeout=5.0,
+    )
+    assert len(solutions) >= 4
+    wrapped = wrapping_joints(ur5)
+    for i, q in enumerate(solutions):
+        assert_reaches(ur5, q, "tool0", target)
+        assert np.all(np.abs(q[wrapped] - seed[wrapped]) <= np.pi + 1e-9)
+        for other in solutions[:i]:
+            # Never the same configuration a whole turn of some joints away.
+            turns = np.round((q - other) / (2 * np.pi))
+            assert solution_distance(q - 2 * np.pi * turns, other) >= 0.1

@@ -17,9 +17,11 @@ from taskc.spec.stages.base import NAME_DESCRIPTION, Role, WrapperSpec
 class ComputeIKSpec(WrapperSpec):
     """Solves IK for every target pose its child generator spawns (MTC ComputeIK).
 
-    The first IK seed is the incoming state, later seeds are random; solutions
-    closer than min_solution_distance to an earlier one are dropped. Cost: the
-    child's cost plus the joint distance to default_pose (or the seed state).
+    The first IK seed is the incoming state, later seeds are random; joints whose
+    limits span more than a full turn (the UR arms' ±2π) are moved by whole turns
+    to the value nearest the seed state, then solutions closer than
+    min_solution_distance to an earlier one are dropped. Cost: the child's cost
+    plus the joint distance to default_pose (or the seed state).
     """
 
     TYPE: ClassVar[str] = "compute_ik"
