@@ -160,3 +160,17 @@ def test_planning_keeps_a_joint_within_its_constraint():
     assert bound.problem(outside) == (
         "violates the joint constraint on 'panda_joint4': -1.5 is outside [-2.45, -2.15]"
     )
+
+
+def test_projection_steps_by_the_residual_s_delta_not_ompl_s_default():
+    """The constraint handed to OMPL carries its own step (OMPL's 0.05 doubled the projections)."""
+    from taskc.solvers.cone_residual import DELTA, cone_constraint
+
+    scene = box_scene()
+    idx = np.asarray(panda().group(GROUP).joint_indices)
+    bound = bind_constraints(
+        [OrientationTolerances("panda_hand", None, (0.1, 0.1, 3.14))], scene, idx
+    )
+    assert DELTA == 0.1
+    assert cone_constraint(bound).delta == DELTA
+    assert cone_constraint(bound * 2).delta == DELTA
