@@ -263,8 +263,18 @@ class BoundTolerances:
         else:
             desired = np.asarray(spec.rotation, dtype=float)
         self._desired_inverse = np.ascontiguousarray(desired.T)
+        # The error rotation D⁻¹ · R_link · R_offset as one pinocchio product (C++), and
+        # the link's angular velocity turned into the frame's, for the Jacobian.
+        self._desired_inverse_se3 = pin.SE3(self._desired_inverse, np.zeros(3))
+        self._offset_se3 = pin.SE3(self._offset_rotation, np.zeros(3))
+        self._link_to_frame = np.ascontiguousarray(self._offset_rotation.T)
         self._bounded = np.flatnonzero(self.tolerances < np.pi)
         self._zone = SHRINK * self.tolerances[self._bounded]
+        self._zones = tuple(zip(self._bounded.tolist(), self._zone.tolist(), strict=True))
+        self._inside = np.zeros(len(self._bounded))
+        self._inside.setflags(write=False)
+        self._rows = _as_slice(self._bounded)
+        self._jacobian_cols = _as_slice(self._cols)
         self._z_tolerance = spec.tolerances[2]
         self._limits = tuple(t + EPSILON for t in spec.tolerances)
         self._desired = tuple(tuple(float(v) for v in row) for row in desired)
@@ -283,7 +293,11 @@ class BoundTolerances:
         return np.asarray(pose.rotation @ self._offset_rotation)
 
     def _rotation_error(self, q_group: FloatArray) -> FloatArray:
-        return np.asarray(self._desired_inverse @ self.rotation(q_group))
+        q = self._q
+        q[self._cols] = q_group
+        pin.forwardKinematics(self._model, self._data, q)
+        pose = pin.updateFramePlacement(self._model, self._data, self._fid)
+        return np.asarray((self._desired_inverse_se3 * pose * self._offset_se3).rotation)
 
     def error(self, q_group: FloatArray) -> FloatArray:
         """MoveIt's absolute per-axis error (rad) at ``q_group``."""
@@ -323,10 +337,17 @@ class BoundTolerances:
         )
 
     def dead_zone(self, q_group: FloatArray) -> FloatArray:
-        """Per bounded axis, how far the signed error is beyond the (shrunk) tolerance."""
+        """Per bounded axis, how far the signed error is beyond the (shrunk) tolerance.
+
+        In plain floats (OMPL calls this for every projected state): the result is a
+        shared read-only array of zeros inside the zone.
+        """
         e = signed_components(self._rotation_error(q_group), self.spec.parameterization)
-        e = e[self._bounded]
-        return np.asarray(np.sign(e) * np.maximum(np.abs(e) - self._zone, 0.0))
+        excess = [
+            v - zone if v > zone else v + zone if v < -zone else 0.0
+            for v, zone in ((e[axis], zone) for axis, zone in self._zones)
+        ]
+        return np.array(excess) if any(excess) else self._inside
 
     def dead_zone_jacobian(self, q_group: FloatArray) -> FloatArray:
         """Jacobian of :meth:`dead_zone` with respect to the group's joints."""
@@ -334,14 +355,23 @@ class BoundTolerances:
         q[self._cols] = q_group
         J = pin.computeFrameJacobian(
             self._model, self._data, q, self._fid, pin.ReferenceFrame.LOCAL
-        )[3:, self._cols]
+        )
         pose = pin.updateFramePlacement(self._model, self._data, self._fid)
-        current = np.asarray(pose.rotation @ self._offset_rotation)
-        e, de_dw = signed_error(self._desired_inverse @ current, self.spec.parameterization)
-        rows = self._bounded
-        outside = np.abs(e[rows]) > self._zone
-        jac = de_dw[rows] @ (self._offset_rotation.T @ J)
-        return np.asarray(jac * outside[:, np.newaxis])
+        error = (self._desired_inverse_se3 * pose * self._offset_se3).rotation
+        e, de_dw = signed_error(error, self.spec.parameterization)
+        jac = (de_dw[self._rows] @ self._link_to_frame) @ J[3:, self._jacobian_cols]
+        values = e.tolist()
+        outside = [abs(values[axis]) > zone for axis, zone in self._zones]
+        if not all(outside):
+            jac *= np.array(outside, dtype=float)[:, np.newaxis]
+        return np.asarray(jac)
+
+
+def _as_slice(indices: IntArray) -> slice | IntArray:
+    """``indices`` as a slice when they are consecutive (a view instead of a copy)."""
+    if len(indices) and np.all(np.diff(indices) == 1):
+        return slice(int(indices[0]), int(indices[-1]) + 1)
+    return indices
 
 
 @dataclass(frozen=True)

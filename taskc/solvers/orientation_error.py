@@ -100,12 +100,15 @@ def within(error: FloatArray | tuple[float, ...], tolerances: FloatArray) -> boo
     return all(e < t + EPSILON for e, t in zip(error, tolerances.tolist(), strict=True))
 
 
-def signed_components(rotation_error: FloatArray, parameterization: Parameterization) -> FloatArray:
-    """The signed error components (rotation vector, or Euler angles ``a, b, c``)."""
+def signed_components(
+    rotation_error: FloatArray, parameterization: Parameterization
+) -> tuple[float, float, float]:
+    """The signed error components (rotation vector, or Euler angles ``a, b, c``), as floats."""
     r = rotation_error.tolist()
     if parameterization == "rotation_vector":
-        return np.array(_log3(r, rotation_error))
-    return np.array(_euler(r)[:3])
+        return _log3(r, rotation_error)
+    a, b, c, _ = _euler(r)
+    return a, b, c
 
 
 def signed_error(

@@ -3,9 +3,10 @@
 Real plans of constrained tasks pass; the same files doctored so that a
 constrained motion leaves its constraint (a smooth bump on one joint, the
 velocities and accelerations changed with it, the motion slowed so that it
-stays within the limits) fail with exactly one finding. The expected finding is
-computed here independently: forward kinematics, scipy's rotation vector, the
-check's documented interpolation rule.
+stays within the limits) fail with one finding per stretch of the motion outside the
+constraint (a path planned along the tolerance's edge can leave it more than once).
+The expected findings are computed here independently: forward kinematics, scipy's
+rotation vector, the check's documented interpolation rule.
 """
 
 from __future__ import annotations
@@ -159,11 +160,21 @@ def finding(index: int, stage: str, t: float, message: str) -> str:
 
 def first(states: list[tuple[str, float, np.ndarray]], problem) -> tuple[str, float, str]:
     """The first state with a problem (the oracle's text of it)."""
+    return episodes(states, problem)[0]
+
+
+def episodes(states: list[tuple[str, float, np.ndarray]], problem) -> list[tuple[str, float, str]]:
+    """The first state of every run of states with a problem (the oracle's text of each)."""
+    found = []
+    outside = False
     for where, t, q in states:
         text = problem(q)
-        if text:
-            return where, t, text
-    raise AssertionError("the doctored motion keeps the constraint")
+        if text and not outside:
+            found.append((where, t, text))
+        outside = bool(text)
+    if not found:
+        raise AssertionError("the doctored motion keeps the constraint")
+    return found
 
 
 def object_rotation(robot: RobotModel, data: dict[str, Any]):
@@ -275,9 +286,12 @@ def test_a_tilted_box_is_rejected_with_its_orientation_error(panda, constrained,
             f"{tolerance[axis]:g})"
         )
 
-    where, t, text = first(dense_states(panda, data, index), problem)
+    expected = [
+        finding(index, "y +0.4", t, f"{where} {text}")
+        for where, t, text in episodes(dense_states(panda, data, index), problem)
+    ]
     path = write(data, tmp_path / "tilted.json")
-    assert check_lines(path) == [finding(index, "y +0.4", t, f"{where} {text}")]
+    assert check_lines(path) == expected
 
 
 def test_a_tcp_leaving_its_box_is_rejected(panda, boxed, tmp_path):
