@@ -48,6 +48,15 @@ IntArray = NDArray[np.int64]
 #: sine, for a cone), so that projected states satisfy the constraint strictly.
 SHRINK = 0.98
 
+#: The planner's test of MoveIt's orientation tolerances (``BoundTolerances.satisfied``)
+#: keeps this fraction of each tolerance; ``problem`` (the dense re-check, ``taskc
+#: check``) tests the tolerance itself. Like the padding of world objects while
+#: planning: the straight lines the dense re-check interpolates between planned states
+#: then rarely poke out of the tolerance, each of which cost a re-plan. MTC's
+#: constrained.py demo, seeds 0-29 (load 5): 2 re-plans instead of 4, slowest plan
+#: 2.6 s instead of 4.3 s, median 0.54 s against 0.42 s.
+PLANNING_MARGIN = 0.99
+
 
 @dataclass(frozen=True)
 class OrientationConstraint:
@@ -276,7 +285,7 @@ class BoundTolerances:
         self._rows = _as_slice(self._bounded)
         self._jacobian_cols = _as_slice(self._cols)
         self._z_tolerance = spec.tolerances[2]
-        self._limits = tuple(t + EPSILON for t in spec.tolerances)
+        self._limits = tuple(PLANNING_MARGIN * t + EPSILON for t in spec.tolerances)
         self._desired = tuple(tuple(float(v) for v in row) for row in desired)
 
     @property
@@ -306,7 +315,10 @@ class BoundTolerances:
         )
 
     def satisfied(self, q_group: FloatArray) -> bool:
-        """Whether every error component is within its tolerance (MoveIt's ``decide``)."""
+        """The planner's test: MoveIt's ``decide`` on :data:`PLANNING_MARGIN` of each tolerance.
+
+        :meth:`problem` tests the tolerances themselves.
+        """
         error = absolute_error(
             self._rotation_error(q_group), self.spec.parameterization, self._z_tolerance
         )

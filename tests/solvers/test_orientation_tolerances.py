@@ -174,3 +174,37 @@ def test_projection_steps_by_the_residual_s_delta_not_ompl_s_default():
     assert DELTA == 0.1
     assert cone_constraint(bound).delta == DELTA
     assert cone_constraint(bound * 2).delta == DELTA
+
+
+def test_the_planner_keeps_a_margin_inside_the_tolerance_the_check_does_not():
+    """Between 99 % and 100 % of a tolerance: valid for the check, not for the planner."""
+    from taskc.solvers.constraints import PLANNING_MARGIN
+
+    scene = box_scene()
+    robot = panda()
+    idx = np.asarray(robot.group(GROUP).joint_indices)
+    q = scene.q[idx].copy()
+    (probe,) = bind_constraints(
+        [OrientationTolerances("panda_hand", None, (0.1, 0.1, np.pi), "rotation_vector")],
+        scene,
+        idx,
+    )
+    tilted = q.copy()
+    tilted[-2] += 0.05  # panda_joint6 tilts the hand by about 0.05 rad
+    error = probe.error(tilted)
+    tilt = float(max(error[:2]))
+    assert 0.04 < tilt < 0.06
+    for fraction, planner_ok in [(0.995, False), (0.985, True)]:
+        tolerance = tilt / fraction
+        (bound,) = bind_constraints(
+            [
+                OrientationTolerances(
+                    "panda_hand", None, (tolerance, tolerance, np.pi), "rotation_vector"
+                )
+            ],
+            scene,
+            idx,
+        )
+        assert bound.satisfied(tilted) is planner_ok
+        assert bound.problem(tilted) == ""
+    assert PLANNING_MARGIN == 0.99
