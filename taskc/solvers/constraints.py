@@ -13,7 +13,9 @@ Two kinds, for a frame that is a robot link, a tool frame, or an attached object
 
 :func:`bind_constraints` resolves the frame in a scene once, so that the check
 in the planner's inner loop is one forward-kinematics call. Bound constraints
-share one interface: ``satisfied``, ``problem``, ``tightest`` and, for OMPL's
+share one interface: ``satisfied`` (the planner's test; for orientation tolerances
+it keeps :data:`PLANNING_MARGIN` inside them), ``problem`` (the exact test of the dense
+re-check and ``taskc check``), ``tightest`` and, for OMPL's
 projection (:mod:`taskc.solvers.cone_residual`), a dead-zone residual that is
 zero wherever the constraint holds (``codim``, ``dead_zone``, ``dead_zone_jacobian``).
 """
