@@ -263,7 +263,11 @@ class OrientationConstraint(SpecModel):
     one, expressed in the target frame as XYZ Euler angles or as a rotation
     vector; each component's absolute value must stay within its tolerance
     (MoveIt's ``OrientationConstraint::decide``). ``tolerance: [0.1, 0.1, 3.1416]``
-    keeps a bottle upright and lets it turn freely about its own z axis.
+    keeps a bottle upright and lets it turn freely about its own z axis. The
+    sampling planner keeps 1 % inside each tolerance, so that the straight lines
+    between its states stay inside too; a start or goal in the outermost 1 % is
+    therefore refused by it. The dense re-check and ``taskc check`` hold the
+    tolerance itself.
     """
 
     link: Name = Field(description="The link or attached object whose orientation is kept.")
