@@ -34,7 +34,9 @@ def numerics() -> Any:
 
     Finding them searches the loaded libraries (6 ms, 20–30 ms in a just-forked
     worker competing for the cores); the scheduler finds them once, before it
-    forks, and its workers inherit the answer.
+    forks, and its workers inherit the answer. A library loaded after the first
+    call is not among them (by then a task's libraries are loaded: the robot,
+    the planners and TOPPRA are, when the executor starts).
     """
     from threadpoolctl import ThreadpoolController
 
