@@ -17,7 +17,6 @@ from taskc.spec.validate import (
     Params,
     load_and_validate,
     registered_checks,
-    validate_file,
 )
 
 
@@ -64,15 +63,9 @@ def validate_task_file(
     Returns:
         The diagnostics; no error means the file is valid and compiles.
     """
-    return validate_file(
-        path,
-        text,
-        checks=all_checks(),
-        root=root,
-        params=params,
-        origins=origins,
-        trust_plugins=trust_plugins,
-    )
+    return load_validated(
+        path, text, root=root, params=params, origins=origins, trust_plugins=trust_plugins
+    )[1]
 
 
 def load_validated(
