@@ -84,7 +84,6 @@ def view(
     code 0). Turn the viewer's analytics off once with `rerun analytics disable`.
     """
     from taskc.record.rerun_version import version_warning
-    from taskc.record.rrd_reader import check_recording
     from taskc.record.web_viewer import WebViewerAddress, serve_recording
 
     def ready(address: WebViewerAddress) -> None:
@@ -95,7 +94,6 @@ def view(
         )
 
     try:
-        check_recording(file)
         warning = version_warning(file)
         if warning:
             echo(f"warning: {warning}", err=True)

@@ -69,15 +69,16 @@ def inspect_file(path: str | os.PathLike[str], stage: str | None = None) -> list
         ConfigError: The file is missing or invalid, or ``stage`` is unknown.
     """
     file = Path(path)
-    if file.exists() and _is_solution_file(file):
+    if file.is_file() and _is_solution_file(file):
         return _inspect_solution_file(file, stage)
     return _inspect_recording(file, stage)
 
 
 def _inspect_recording(file: Path, query: str | None) -> list[str]:
+    from taskc.record.isolated_read import call_isolated
     from taskc.record.rrd_reader import read_recording
 
-    summary = read_recording(file)
+    summary = call_isolated(read_recording, str(file))
     if not summary.stages:
         raise ConfigError(
             [Diagnostic(str(file), 0, 0, "", "not a taskc plan recording: it holds no stage tree")]

@@ -43,16 +43,36 @@ def written_by(path: str | os.PathLike[str]) -> str | None:
     return None
 
 
+def checked_writer(path: str) -> str | None:
+    """Check that ``path`` is a rerun recording, then say which rerun-sdk wrote it.
+
+    Raises:
+        ConfigError: The file is missing, a directory or not a recording.
+    """
+    from taskc.record.rrd_reader import check_recording
+
+    check_recording(path)
+    return written_by(path)
+
+
 def minor(version: str) -> tuple[str, ...]:
     """``"0.46.1"`` as ``("0", "46")``."""
     return tuple(version.split(".")[:2])
 
 
 def version_warning(path: str | os.PathLike[str]) -> str:
-    """A warning when the installed viewer is of another minor version than the writer's."""
+    """A warning when the installed viewer is of another minor version than the writer's.
+
+    The file is read in a child process (``isolated_read``): it may be anyone's.
+
+    Raises:
+        ConfigError: The file is missing, not a recording, or damaged.
+    """
     import rerun as rr
 
-    written = written_by(path)
+    from taskc.record.isolated_read import call_isolated
+
+    written = call_isolated(checked_writer, os.fspath(path))
     if written is None or minor(written) == minor(rr.__version__):
         return ""
     return (

@@ -129,6 +129,8 @@ def _open_with_footer(path: str | os.PathLike[str]) -> tuple[Any, bool]:
         raise _error(file, "file not found")
     if os.path.isdir(file):
         raise _error(file, "is a directory, not a recording")
+    if not os.path.isfile(file):
+        raise _error(file, "is not a regular file (a device or a pipe), not a recording")
     from rerun.chunk import RrdReader
 
     try:
