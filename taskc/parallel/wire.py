@@ -29,7 +29,6 @@ from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
-from taskc.scene.acm import AllowedCollisionMatrix
 
 __all__ = ["JobMessage", "WorldTokens", "dump_job", "dump_reply", "load_job", "load_reply"]
 
@@ -67,32 +66,12 @@ def _reduce_proxy(proxy: MappingProxyType[Any, Any]) -> tuple[Any, tuple[dict[An
     return (_proxy, (dict(proxy),))
 
 
-def _acm(entries: str, defaults: dict[str, bool]) -> AllowedCollisionMatrix:
-    pairs = {}
-    if entries:
-        for line in entries.split("\n"):
-            a, b, allowed = line.split("\t")
-            pairs[(a, b)] = allowed == "1"
-    return AllowedCollisionMatrix(pairs, defaults)
-
-
-def _reduce_acm(acm: AllowedCollisionMatrix) -> tuple[Any, tuple[Any, ...]]:
-    entries = list(acm.entries())
-    text = "\n".join(f"{a}\t{b}\t{int(v)}" for a, b, v in entries)
-    if text.count("\t") != 2 * len(entries) or text.count("\n") != max(len(entries) - 1, 0):
-        # a name with a tab or line break in it: as the pairs themselves
-        return (AllowedCollisionMatrix, ({(a, b): v for a, b, v in entries}, dict(acm.defaults())))
-    return (_acm, (text, dict(acm.defaults())))
-
-
 _DISPATCH = {
     **copyreg.dispatch_table,
     MappingProxyType: _reduce_proxy,
-    AllowedCollisionMatrix: _reduce_acm,
 }
-"""Read-only mappings (an object's subframes, say) travel as the dicts they wrap; an ACM
-travels as one text of its entries (a robot's has thousands: one string instead of
-thousands of pickled tuples)."""
+"""Read-only mappings (an object's subframes, say) travel as the dicts they wrap (an ACM
+pickles itself as one text of its entries)."""
 
 _PLAIN = frozenset({str, bytes, int, float, bool, tuple, list, dict, type(None)})
 """Types that are never sent by reference (a fast path of ``persistent_id``)."""

@@ -147,7 +147,8 @@ def acm_changes(
         else:
             star_forbid.append((name, ANY))
             replay = replay.forbid_all(name)
-    pairs = {(a, b) for a, b, _ in replay.entries()} | {(a, b) for a, b, _ in after.entries()}
+    # the defaults of every name in `known` now agree: only differing entries can differ
+    pairs = replay.differing_pairs(after)
     allow: list[tuple[str, str]] = []
     forbid: list[tuple[str, str]] = []
     for a, b in sorted(pairs):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
 from types import MappingProxyType
+from typing import Any
 
 
 def as_names(names: str | Iterable[str]) -> tuple[str, ...]:
@@ -30,7 +31,7 @@ class AllowedCollisionMatrix:
         True
     """
 
-    __slots__ = ("_defaults", "_entries", "_hash")
+    __slots__ = ("_defaults", "_entries", "_hash", "_sorted", "_text")
 
     def __init__(
         self,
@@ -50,6 +51,23 @@ class AllowedCollisionMatrix:
         )
         self._defaults: Mapping[str, bool] = MappingProxyType(dict(defaults or {}))
         self._hash: int | None = None
+        self._sorted: tuple[tuple[str, str, bool], ...] | None = None
+        self._text: str | None = None
+
+    @classmethod
+    def _of(
+        cls, entries: dict[tuple[str, str], bool], defaults: Mapping[str, bool]
+    ) -> AllowedCollisionMatrix:
+        """A matrix of entries already keyed ``a <= b`` with boolean values (not copied)."""
+        acm = cls.__new__(cls)
+        acm._entries = MappingProxyType(entries)
+        acm._defaults = (
+            defaults if isinstance(defaults, MappingProxyType) else MappingProxyType(dict(defaults))
+        )
+        acm._hash = None
+        acm._sorted = None
+        acm._text = None
+        return acm
 
     def allowed(self, a: str, b: str) -> bool:
         """Whether ``a`` and ``b`` may touch."""
@@ -66,7 +84,7 @@ class AllowedCollisionMatrix:
             for b in as_names(second):
                 if a != b:
                     entries[_key(a, b)] = value
-        return AllowedCollisionMatrix(entries, self._defaults)
+        return AllowedCollisionMatrix._of(entries, self._defaults)
 
     def allow(
         self, first: str | Iterable[str], second: str | Iterable[str]
@@ -86,7 +104,7 @@ class AllowedCollisionMatrix:
         defaults = dict(self._defaults)
         for name in chosen:
             defaults[name] = value
-        return AllowedCollisionMatrix(entries, defaults)
+        return AllowedCollisionMatrix._of(entries, defaults)
 
     def allow_all(self, names: str | Iterable[str]) -> AllowedCollisionMatrix:
         """Allow ``names`` to touch anything (drops their explicit entries)."""
@@ -98,18 +116,46 @@ class AllowedCollisionMatrix:
 
     def merged(self, other: AllowedCollisionMatrix) -> AllowedCollisionMatrix:
         """This matrix with ``other``'s entries and defaults on top."""
-        return AllowedCollisionMatrix(
+        return AllowedCollisionMatrix._of(
             {**self._entries, **other._entries}, {**self._defaults, **other._defaults}
         )
 
     def entries(self) -> Iterator[tuple[str, str, bool]]:
         """Explicit entries as ``(a, b, allowed)`` with ``a <= b``, sorted."""
-        for (a, b), v in sorted(self._entries.items()):
-            yield a, b, v
+        return iter(self._sorted_entries())
+
+    def _sorted_entries(self) -> tuple[tuple[str, str, bool], ...]:
+        if self._sorted is None:
+            self._sorted = tuple((a, b, v) for (a, b), v in sorted(self._entries.items()))
+        return self._sorted
+
+    def differing_pairs(self, other: AllowedCollisionMatrix) -> set[tuple[str, str]]:
+        """The pairs (``a <= b``) with an entry here or in ``other`` that is not the same in both.
+
+        Every other pair is decided by the two matrices' defaults alone.
+        """
+        if self._entries is other._entries:
+            return set()
+        return {pair for pair, _ in self._entries.items() ^ other._entries.items()}
 
     def defaults(self) -> Mapping[str, bool]:
         """Per-name defaults."""
         return self._defaults
+
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickled as one text of its entries, made once.
+
+        A robot's ACM has hundreds to thousands of entries: one string instead of
+        that many pickled tuples, each time it is sent to a worker.
+        """
+        if self._text is None:
+            entries = self._sorted_entries()
+            text = "\n".join(f"{a}\t{b}\t{int(v)}" for a, b, v in entries)
+            plain = text.count("\t") == 2 * len(entries)
+            self._text = text if plain and text.count("\n") == max(len(entries) - 1, 0) else ""
+        if not self._text and self._entries:  # a name with a tab or a line break in it
+            return (AllowedCollisionMatrix, (dict(self._entries), dict(self._defaults)))
+        return (_from_text, (self._text, dict(self._defaults)))
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, AllowedCollisionMatrix):
@@ -128,3 +174,13 @@ class AllowedCollisionMatrix:
         return (
             f"AllowedCollisionMatrix({len(self._entries)} entries, {len(self._defaults)} defaults)"
         )
+
+
+def _from_text(text: str, defaults: dict[str, bool]) -> AllowedCollisionMatrix:
+    """The matrix ``AllowedCollisionMatrix.__reduce__`` wrote as ``text``."""
+    entries: dict[tuple[str, str], bool] = {}
+    if text:
+        for line in text.split("\n"):
+            a, b, allowed = line.split("\t")
+            entries[(a, b)] = allowed == "1"
+    return AllowedCollisionMatrix._of(entries, defaults)

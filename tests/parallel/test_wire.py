@@ -26,3 +26,14 @@ def test_an_acm_in_a_job_arrives_equal(name: str) -> None:
     assert received == acm
     assert dict(received.defaults()) == dict(acm.defaults())
     assert list(received.entries()) == list(acm.entries())
+
+
+@pytest.mark.parametrize("name", sorted(MATRICES))
+def test_an_acm_sent_again_or_edited_arrives_equal(name: str) -> None:
+    acm = MATRICES[name]
+    edited = acm.allow("z", "new").forbid_all("p")
+    for sent in (acm, acm, edited, edited):
+        data = dump_job((0, 0, "forward", (), (sent,)), WorldTokens(), set())
+        *_, (received,) = load_job(data, None, {})
+        assert received == sent
+        assert list(received.entries()) == list(sent.entries())

@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from taskc.check import check_document
 from taskc.core import Generator, InterfaceState, SerialContainer, SubTrajectory, Task
@@ -450,6 +452,48 @@ def test_diff_wildcards_then_pairs() -> None:
     assert changes(everything, back) == [
         {"forbid_collisions": [["ball", "*"]]},
         {"allow_collisions": [["ball", "panda_hand"]]},
+    ]
+
+
+_EDIT_NAMES = ("box", "ball", "panda_hand", "panda_link7", *FINGERS)
+_EDITS = st.lists(
+    st.tuples(
+        st.sampled_from(["allow", "forbid", "allow_all", "forbid_all"]),
+        st.sampled_from(_EDIT_NAMES),
+        st.sampled_from(_EDIT_NAMES),
+    ),
+    max_size=8,
+)
+
+
+def _edited(scene: PlanningScene, edits: list[tuple[str, str, str]]) -> PlanningScene:
+    for kind, a, b in edits:
+        if kind.endswith("_all"):
+            scene = getattr(scene, kind)(a)
+        elif a != b:
+            scene = getattr(scene, kind)(a, b)
+    return scene
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(_EDITS, _EDITS)
+def test_any_acm_diff_replays_to_the_same_answers(
+    first: list[tuple[str, str, str]], second: list[tuple[str, str, str]]
+) -> None:
+    """Wildcards, then pairs: whatever edits lie between two matrices, the diff replays them."""
+    from taskc.scene.serialize import apply_collision_pairs
+
+    before = _edited(start_scene(), first)
+    after = _edited(before, second)
+    replay = before
+    for change in scene_changes(before, after):
+        pairs = change.allow_collisions or change.forbid_collisions or []
+        replay = apply_collision_pairs(
+            replay, [(a, b) for a, b in pairs], bool(change.allow_collisions)
+        )
+    names = [*before.links, *before.object_names()]
+    assert [[replay.acm.allowed(a, b) for b in names] for a in names] == [
+        [after.acm.allowed(a, b) for b in names] for a in names
     ]
 
 
