@@ -158,8 +158,9 @@ def plan(
             "--jobs",
             "-j",
             min=1,
-            help="Worker processes for stage computations (default: one per core; "
-            "1 = search in one process). The solutions do not depend on it.",
+            help="Worker processes computing stages ahead of the search (default: one per "
+            "core; plus one for the stage it waits on; 1 = search in one process). The "
+            "solutions do not depend on it.",
             show_default=False,
         ),
     ] = None,

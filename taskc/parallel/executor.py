@@ -5,10 +5,19 @@ of its iterations the executor hands upcoming jobs of parallel-safe stages
 (IK per target, each motion from a state, each connect pair) to idle
 workers; when the scheduler reaches a job, the executor applies the worker's
 result — waiting for it if needed, or computing the job here when no worker
-has it and none is free. Because a parallel-safe job is a pure function of
-its inputs and the seed (:mod:`taskc.core.jobs`), the search finds the same
-solutions, in the same order, with any number of workers; the workers only
-change how soon each result is there.
+is left.
+
+There are two kinds of workers. ``jobs`` of them compute guessed jobs ahead,
+at a lower CPU priority (nice ``AHEAD_NICENESS``); one more, at normal
+priority, computes the job the scheduler waits for when no worker has it yet.
+So that job does not queue behind guesses: the kernel gives its core to it
+and lets the guesses have the rest (on 2 cores, ``pick_place``: 10 solutions
+6 % and the first solution 4 % sooner than with ``jobs`` equal workers).
+
+Because a parallel-safe job is a pure function of its inputs and the seed
+(:mod:`taskc.core.jobs`), the search finds the same solutions, in the same
+order, with any number of workers; the workers only change how soon each
+result is there.
 
 Workers are forked (the task's tree, robot and collision worlds are then
 shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
@@ -45,6 +54,12 @@ never idles while the scheduler is busy) the search was slower on 2 cores (2026-
 ``bench/bench_parallel.py``: first solution 0.49×, 10 solutions 0.97× of serial, against
 0.75× and 1.3× with 1): a job the scheduler needs then waits behind a guessed one."""
 
+AHEAD_NICENESS = 10
+"""How much lower the CPU priority of the workers computing ahead is (``nice``): the
+worker the scheduler waits on gets about 90 % of a core they share. Lowering one's own
+priority needs no privilege; 19, the lowest, was no faster (2026-12-22) and would starve
+the guesses on a machine busy with other work."""
+
 _QUEUED_BYTES = 48 * 1024
 """A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
 the scheduler's write then never blocks while the worker blocks writing its reply."""
@@ -65,6 +80,7 @@ class _Worker:
     known: set[int] = field(default_factory=set)
     in_flight: list[int] = field(default_factory=list)
     alive: bool = True
+    ahead: bool = True  # computes guessed jobs; False: the jobs the scheduler waits for
 
 
 @dataclass(eq=False)
@@ -77,7 +93,7 @@ class _Pending:
 
 
 class ProcessExecutor:
-    """Computes parallel-safe stage jobs of ``task`` in ``jobs`` forked worker processes.
+    """Computes parallel-safe stage jobs of ``task`` in forked worker processes.
 
     Use as a context manager around ``task.plan``; it attaches itself to the
     task on entry and ends the workers on exit::
@@ -88,7 +104,8 @@ class ProcessExecutor:
     Args:
         task: The task (initialized on entry if it is not yet).
         robot: The robot the task's scenes belong to (None for robot-free trees).
-        jobs: Number of worker processes (at least 1).
+        jobs: Number of worker processes computing ahead (at least 1); one more
+            computes the jobs the scheduler waits for.
 
     Attributes:
         jobs_remote: Jobs whose results came from a worker.
@@ -143,17 +160,19 @@ class ProcessExecutor:
         self._safe = [s for s in stages if s.parallel_safe]
         numerics()  # found here once, not in every worker
         context = multiprocessing.get_context("fork")
-        for _ in range(self.num_workers):
+        for i in range(self.num_workers + 1):
+            ahead = i > 0
             ours, theirs = context.Pipe(duplex=True)
+            niceness = AHEAD_NICENESS if ahead else 0
             process = context.Process(
                 target=serve,
-                args=(theirs, task, self.robot, [w.conn for w in self._workers]),
+                args=(theirs, task, self.robot, [w.conn for w in self._workers], niceness),
                 daemon=True,
                 name="taskc-worker",
             )
             process.start()
             theirs.close()
-            self._workers.append(_Worker(process, ours))
+            self._workers.append(_Worker(process, ours, ahead=ahead))
         task.executor = self
 
     def close(self) -> None:
@@ -182,7 +201,7 @@ class ProcessExecutor:
 
     @property
     def worker_pids(self) -> list[int]:
-        """Process ids of the live workers."""
+        """Process ids of the live workers (the one for awaited jobs first)."""
         return [w.process.pid for w in self._workers if w.alive and w.process.pid is not None]
 
     # ---------------------------------------------------------- Executor protocol
@@ -249,9 +268,19 @@ class ProcessExecutor:
         self._pending[key] = pending
         self._handed_out[id(pending.stage)] += 1
 
-    def _least_busy(self) -> _Worker | None:
-        """The live worker with the fewest jobs, if it can take one more."""
+    def _least_busy(self, *, awaited: bool = False) -> _Worker | None:
+        """The live worker with the fewest jobs, if it can take one more.
+
+        Args:
+            awaited: For a job the scheduler waits for: the worker for those if it
+                is free, else any. Otherwise only the workers computing ahead.
+        """
         free = [w for w in self._workers if w.alive and len(w.in_flight) < _DEPTH]
+        if awaited:
+            first = [w for w in free if not w.ahead]
+            free = first or free
+        else:
+            free = [w for w in free if w.ahead]
         return min(free, key=lambda w: len(w.in_flight)) if free else None
 
     def _submit(self, worker: _Worker, pending: _Pending, key: Any) -> bool:
@@ -288,7 +317,7 @@ class ProcessExecutor:
     def _fill(self) -> None:
         """Top up the workers: first the jobs the scheduler waits for, then upcoming ones."""
         while self._urgent:
-            worker = self._least_busy()
+            worker = self._least_busy(awaited=True)
             if worker is None:
                 return
             key, pending = self._urgent[0]
@@ -298,7 +327,7 @@ class ProcessExecutor:
         worker = self._least_busy()
         if worker is None:
             return
-        slots = sum(_DEPTH - len(w.in_flight) for w in self._workers if w.alive)
+        slots = sum(_DEPTH - len(w.in_flight) for w in self._workers if w.alive and w.ahead)
         for stage, job in self._upcoming(slots):
             key = job.key(stage)
             if key in self._pending or key in self._consumed:

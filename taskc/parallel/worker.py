@@ -57,7 +57,11 @@ _PARENT_CHECK_S = 1.0
 
 
 def serve(
-    conn: Connection, task: Task, robot: RobotModel | None, inherited: Sequence[Connection] = ()
+    conn: Connection,
+    task: Task,
+    robot: RobotModel | None,
+    inherited: Sequence[Connection] = (),
+    niceness: int = 0,
 ) -> None:
     """Answer jobs from ``conn`` until it closes or the scheduler dies (a worker's body).
 
@@ -71,10 +75,13 @@ def serve(
         robot: The robot of the task's scenes.
         inherited: The scheduler's ends of other workers' pipes, inherited by the
             fork; closed here so that each pipe closes when the scheduler's end does.
+        niceness: How much to lower this worker's CPU priority (``os.nice``).
     """
     for other in inherited:
         other.close()
     one_thread_numerics()
+    if niceness:
+        os.nice(niceness)
     parent = os.getppid()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the scheduler's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)

@@ -237,8 +237,9 @@ class Task:
             progress: Called after every planning iteration (see :class:`PlanProgress`).
             jobs: Worker processes that compute stage jobs (IK per target, each
                 motion, each connect pair) ahead of the search (default: one per
-                core); ``1`` searches in this process alone. The solutions do not
-                depend on it (:mod:`taskc.parallel`).
+                core; one more computes the job the search waits on); ``1``
+                searches in this process alone. The solutions do not depend on it
+                (:mod:`taskc.parallel`).
             interrupts: Catch SIGINT/SIGTERM: the first signal stops the search
                 after its current step and the result keeps what was found.
 

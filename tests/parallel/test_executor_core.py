@@ -195,7 +195,7 @@ def test_close_ends_the_workers_and_detaches() -> None:
     executor = ProcessExecutor(task, None, 2)
     executor.start()
     pids = executor.worker_pids
-    assert len(pids) == 2
+    assert len(pids) == 3  # two computing ahead, one for the jobs the scheduler waits for
     assert task.executor is executor
     task.plan(max_solutions=1)
     executor.close()
@@ -203,6 +203,22 @@ def test_close_ends_the_workers_and_detaches() -> None:
     for pid in pids:
         with pytest.raises(ProcessLookupError):
             os.kill(pid, 0)
+
+
+def test_the_workers_computing_ahead_yield_the_cpu_to_the_one_the_scheduler_waits_on() -> None:
+    from taskc.parallel.executor import AHEAD_NICENESS
+
+    mine = os.getpriority(os.PRIO_PROCESS, 0)
+    with ProcessExecutor(_pick_place_like(), None, 2) as executor:
+        awaited, *ahead = executor.worker_pids
+        assert os.getpriority(os.PRIO_PROCESS, awaited) == mine
+        expected = min(mine + AHEAD_NICENESS, 19)
+        deadline = time.monotonic() + 30  # a worker lowers its priority as it starts
+        while time.monotonic() < deadline:
+            if all(os.getpriority(os.PRIO_PROCESS, pid) == expected for pid in ahead):
+                break
+            time.sleep(0.01)
+        assert [os.getpriority(os.PRIO_PROCESS, pid) for pid in ahead] == [expected, expected]
 
 
 def test_jobs_must_be_positive() -> None:
