@@ -15,7 +15,7 @@ import os
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -24,6 +24,7 @@ from taskc.record.scene_diff import scene_changes
 from taskc.record.solution_model import (
     PlannedSolution,
     RobotReference,
+    SceneChange,
     SceneChangeSegment,
     SolutionDocument,
     StageStatistics,
@@ -157,8 +158,42 @@ def _scene(state: object) -> PlanningScene | None:
     return scene if isinstance(scene, PlanningScene) else None
 
 
+class SegmentCache:
+    """What full solutions that share sub-solutions share, made once per export.
+
+    The motion segment of each sub-solution and the scene changes between two
+    scenes. Entries hold their keys' objects, so an id is not reused meanwhile.
+    """
+
+    def __init__(self) -> None:
+        self._motions: dict[int, tuple[object, TrajectorySegment | None]] = {}
+        self._changes: dict[tuple[int, int], tuple[object, object, list[SceneChange]]] = {}
+
+    def motion(self, sub: Any, stage: str, robot: RobotModel) -> TrajectorySegment | None:
+        """``trajectory_segment`` of the sub-solution ``sub``."""
+        found = self._motions.get(id(sub))
+        if found is None:
+            made = trajectory_segment(
+                stage, sub.trajectory, robot, cost=sub.cost, comment=sub.comment
+            )
+            found = self._motions[id(sub)] = (sub, made)
+        return found[1]
+
+    def changes(self, before: PlanningScene, after: PlanningScene) -> list[SceneChange]:
+        """``scene_changes(before, after)``."""
+        key = (id(before), id(after))
+        found = self._changes.get(key)
+        if found is None:
+            found = self._changes[key] = (before, after, scene_changes(before, after))
+        return found[2]
+
+
 def solution_segments(
-    solution: Solution, robot: RobotModel, start_scene: PlanningScene, root_name: str = "task"
+    solution: Solution,
+    robot: RobotModel,
+    start_scene: PlanningScene,
+    root_name: str = "task",
+    cache: SegmentCache | None = None,
 ) -> list[Segment]:
     """One full solution as segments in execution order.
 
@@ -173,21 +208,21 @@ def solution_segments(
         robot: The robot (which joints are state variables; limits for timing).
         start_scene: The scene planning started from.
         root_name: The task's name, for a stage without a path.
+        cache: Shared with the other solutions of the same task (None: a new one).
 
     Raises:
         TaskcError: A trajectory is untimed and cannot be timed.
     """
+    cache = SegmentCache() if cache is None else cache
     segments: list[Segment] = []
     current = start_scene
     for sub in solution.sub_trajectories():
         stage = stage_label(sub, root_name)
         begin = _scene(sub.start) or current
         end = _scene(sub.end) or begin
-        pending = [(stage, c) for c in scene_changes(current, begin)]
-        motion = trajectory_segment(
-            stage, sub.trajectory, robot, cost=sub.cost, comment=sub.comment
-        )
-        changes = scene_changes(begin, end)
+        pending = [(stage, c) for c in cache.changes(current, begin)]
+        motion = cache.motion(sub, stage, robot)
+        changes = cache.changes(begin, end)
         segments.extend(SceneChangeSegment(stage=s, scene_change=c) for s, c in pending)
         if motion is not None:
             segments.append(motion)
@@ -288,7 +323,8 @@ def export_solutions(
     solutions = list(task.solutions)
     if max_solutions is not None:
         solutions = solutions[: max(0, max_solutions)]
-    planned = [_planned(s, robot, start_scene, task_name) for s in solutions]
+    cache = SegmentCache()
+    planned = [_planned(s, robot, start_scene, task_name, cache) for s in solutions]
     return SolutionDocument(
         task=task_name,
         seed=seed,
@@ -302,12 +338,16 @@ def export_solutions(
 
 
 def _planned(
-    solution: Solution, robot: RobotModel, start_scene: PlanningScene, task_name: str
+    solution: Solution,
+    robot: RobotModel,
+    start_scene: PlanningScene,
+    task_name: str,
+    cache: SegmentCache,
 ) -> PlannedSolution:
     own_scene = solution_scene(solution, start_scene)
     begin = start_scene if own_scene is None else own_scene
     return PlannedSolution.from_segments(
-        solution_segments(solution, robot, begin, task_name),
+        solution_segments(solution, robot, begin, task_name, cache),
         cost=float(solution.cost),
         comment=solution.comment,
         start=solution_start(solution, start_scene),
