@@ -475,22 +475,28 @@ def _edited(scene: PlanningScene, edits: list[tuple[str, str, str]]) -> Planning
     return scene
 
 
-@settings(max_examples=60, deadline=None, derandomize=True)
-@given(_EDITS, _EDITS)
-def test_any_acm_diff_replays_to_the_same_answers(
-    first: list[tuple[str, str, str]], second: list[tuple[str, str, str]]
-) -> None:
-    """Wildcards, then pairs: whatever edits lie between two matrices, the diff replays them."""
+def _replayed(before: PlanningScene, after: PlanningScene) -> PlanningScene:
+    """``before`` with the collision pairs of the diff to ``after`` applied, as a reader does."""
     from taskc.scene.serialize import apply_collision_pairs
 
-    before = _edited(start_scene(), first)
-    after = _edited(before, second)
     replay = before
     for change in scene_changes(before, after):
         pairs = change.allow_collisions or change.forbid_collisions or []
         replay = apply_collision_pairs(
             replay, [(a, b) for a, b in pairs], bool(change.allow_collisions)
         )
+    return replay
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(_EDITS, _EDITS)
+def test_any_acm_diff_replays_to_the_same_answers(
+    first: list[tuple[str, str, str]], second: list[tuple[str, str, str]]
+) -> None:
+    """Wildcards, then pairs: whatever edits lie between two matrices, the diff replays them."""
+    before = _edited(start_scene(), first)
+    after = _edited(before, second)
+    replay = _replayed(before, after)
     names = [*before.links, *before.object_names()]
     assert [[replay.acm.allowed(a, b) for b in names] for a in names] == [
         [after.acm.allowed(a, b) for b in names] for a in names
@@ -499,16 +505,9 @@ def test_any_acm_diff_replays_to_the_same_answers(
 
 def test_diff_pairs_replay_to_the_same_answers() -> None:
     """Applying the written pairs to the old matrix answers every pair as the new one does."""
-    from taskc.scene.serialize import apply_collision_pairs
-
     scene = start_scene()
     after = scene.allow_all("box").allow("ball", FINGERS).forbid("box", "panda_hand")
-    replay = scene
-    for change in scene_changes(scene, after):
-        pairs = change.allow_collisions or change.forbid_collisions or []
-        replay = apply_collision_pairs(
-            replay, [(a, b) for a, b in pairs], bool(change.allow_collisions)
-        )
+    replay = _replayed(scene, after)
     names = [*scene.links, *scene.object_names()]
     for a in names:
         for b in names:

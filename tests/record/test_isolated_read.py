@@ -49,30 +49,32 @@ def test_a_reader_that_needs_more_memory_than_allowed_is_an_error(recorded: Reco
     )
 
 
-def test_a_reader_that_aborts_is_an_error_and_this_process_goes_on(tmp_path):
+@pytest.fixture
+def stub(tmp_path: Path) -> str:
+    """A file for the readers of ``crashing_readers`` (they do not read it)."""
     path = tmp_path / "plan.rrd"
     path.write_bytes(b"RRF2")
+    return str(path)
+
+
+def test_a_reader_that_aborts_is_an_error_and_this_process_goes_on(stub: str):
     with pytest.raises(ConfigError) as error:
-        call_isolated(crashing_readers.aborting, str(path))
+        call_isolated(crashing_readers.aborting, stub)
     assert message(error) == (
-        str(path),
+        stub,
         "cannot read the recording: rerun's reader crashed on it (SIGABRT: fatal runtime "
         "error: cannot decode plan.rrd); the file is damaged or not a recording",
     )
 
 
-def test_a_reader_that_hangs_is_stopped(tmp_path):
-    path = tmp_path / "plan.rrd"
-    path.write_bytes(b"RRF2")
+def test_a_reader_that_hangs_is_stopped(stub: str):
     with pytest.raises(ConfigError) as error:
-        call_isolated(crashing_readers.hanging, str(path), timeout_s=2)
-    assert message(error) == (str(path), "rerun's reader did not finish within 2 s")
+        call_isolated(crashing_readers.hanging, stub, timeout_s=2)
+    assert message(error) == (stub, "rerun's reader did not finish within 2 s")
 
 
-def test_what_the_reader_prints_does_not_spoil_its_result(tmp_path):
-    path = tmp_path / "plan.rrd"
-    path.write_bytes(b"RRF2")
-    assert call_isolated(crashing_readers.printing, str(path)) == len(str(path))
+def test_what_the_reader_prints_does_not_spoil_its_result(stub: str):
+    assert call_isolated(crashing_readers.printing, stub) == len(stub)
 
 
 def test_taskc_inspect_refuses_a_pipe_without_waiting_on_it(tmp_path):
