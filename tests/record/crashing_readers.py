@@ -14,6 +14,11 @@ def aborting(file: str) -> None:
     os.abort()
 
 
+def greedy(file: str) -> int:
+    """Allocate a gibibyte, as a reader trusting a damaged length field would."""
+    return len(bytearray(1 << 30))
+
+
 def hanging(file: str) -> None:
     """Never return."""
     while True:
