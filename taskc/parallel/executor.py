@@ -57,8 +57,9 @@ never idles while the scheduler is busy) the search was slower on 2 cores (2026-
 AHEAD_NICENESS = 10
 """How much lower the CPU priority of the workers computing ahead is (``nice``): the
 worker the scheduler waits on gets about 90 % of a core they share. Lowering one's own
-priority needs no privilege; 19, the lowest, was no faster (2026-12-22) and would starve
-the guesses on a machine busy with other work."""
+priority needs no privilege; 19, the lowest, was no faster than 8 (2026-12-22,
+``pick_place`` 10 solutions) and would starve the guesses on a machine busy with other
+work."""
 
 _QUEUED_BYTES = 48 * 1024
 """A job is queued behind another only if it fits in the pipe's buffer (64 KiB on Linux):
