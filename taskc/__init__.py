@@ -10,7 +10,7 @@ The Python API (see ``docs/python-api.md``)::
     assert taskc.check("out/solution.json").valid
 
 Importing ``taskc`` is light: the names below are imported on first use, and
-none of pinocchio, OMPL, toppra or rerun is imported before planning needs it.
+none of pinocchio, OMPL, scipy or rerun is imported before planning needs it.
 """
 
 from __future__ import annotations

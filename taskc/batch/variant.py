@@ -67,9 +67,9 @@ def preload(task_path: str | os.PathLike[str]) -> None:
         load_robot(robot_source(loaded.spec.robot, base_dir), base_dir=base_dir)
     except TaskcError:
         return  # each variant reports its own problem
-    from taskc.timing.toppra_timing import preload as preload_toppra
+    from taskc.timing.toppra_timing import preload as preload_timing
 
-    preload_toppra()
+    preload_timing()
 
 
 def first_failure(stages: Any) -> tuple[str, str] | None:

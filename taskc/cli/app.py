@@ -1,7 +1,7 @@
 """The typer application: one module per command, registered here.
 
 Command modules import only light modules at the top; heavy libraries
-(pinocchio, OMPL, toppra, rerun) are imported inside the command functions.
+(pinocchio, OMPL, scipy, rerun) are imported inside the command functions.
 """
 
 from __future__ import annotations

@@ -320,7 +320,7 @@ class Builder:
         task.user_properties = tuple(self.user_names)  # type: ignore[attr-defined]
         from taskc.timing.toppra_timing import preload
 
-        preload()  # toppra's import (~0.5 s) belongs to setting up, not to planning
+        preload()  # the timing's imports belong to setting up, not to planning
         return CompiledTask(
             task, self.robot, self.start_scene, self.solvers, self.root, self.stages
         )

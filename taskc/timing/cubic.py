@@ -7,8 +7,9 @@ building scipy objects: ``SplineInterpolator`` builds three (the spline and its
 two derivatives), and each ``CubicSpline`` spends about 0.1 ms validating its
 input, which was a third of the timing of a short planner path when the spline
 was refitted in every refinement round (docs/performance.md).
-:class:`CubicPath` is what TOPPRA runs on: toppra only calls a geometric path
-(``path(s, order)``) and reads ``path_interval`` and ``dof``.
+:class:`CubicPath` is what TOPP-RA runs on (:mod:`taskc.timing.reachability`);
+it also answers toppra's geometric-path calls (``path(s, order)``,
+``path_interval``, ``dof``), which the tests use to compare with toppra.
 """
 
 from __future__ import annotations

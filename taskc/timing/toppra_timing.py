@@ -1,12 +1,9 @@
-"""Time-optimal time parameterization of joint paths with TOPPRA (imported lazily)."""
+"""Time-optimal time parameterization of joint paths with TOPP-RA on a cubic spline."""
 
 from __future__ import annotations
 
-import sys
 import time
-import types
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -15,6 +12,7 @@ from taskc.robot.trajectory import JointTrajectory
 from taskc.timing.cubic import CubicPath
 from taskc.timing.limits import LIMIT_MARGIN, check_limits, limit_vector
 from taskc.timing.profile import TimeProfile
+from taskc.timing.reachability import fastest_speed_squared
 
 FloatArray = NDArray[np.float64]
 
@@ -129,17 +127,16 @@ def time_parameterize(
        quarter of ``path_tolerance``), then segments are split until the
        spline through the waypoints stays within ``path_tolerance`` of the
        polyline (the planner checked the polyline, not the spline);
-    3. TOPPRA runs on explicit gridpoints (every waypoint, each interval split
+    3. TOPP-RA runs on explicit gridpoints (every waypoint, each interval split
        at least twice, ``min_gridpoints`` in all) with the limits times the
-       scaling factors;
+       scaling factors (:mod:`taskc.timing.reachability`: toppra's
+       interpolation scheme, solved in closed form);
     4. the profile is checked densely between gridpoints, where TOPPRA does not
        enforce the limits; intervals that overshoot are refined and solved
        again, and the rest is removed by slowing down uniformly;
     5. the result is sampled at the waypoints (or every ``sample_dt``) and
        checked with :func:`~taskc.timing.limits.check_limits` at
        :data:`~taskc.timing.limits.LIMIT_MARGIN`.
-
-    toppra is imported by the first call, not with this module.
 
     Args:
         traj: The path; its times, if any, are ignored.
@@ -207,7 +204,6 @@ def time_parameterize(
     vlim = np.where(moving, vmax, 1.0)
     alim = np.where(moving, amax, 1.0)
 
-    _, tc, talgo = _import_toppra()
     # Thin dense input first (the spline needs knots only where the path bends),
     # then split where the spline strays; both errors together stay in tolerance.
     corners, thinning_error = thin_polyline(waypoints, SIMPLIFY_FRACTION * path_tolerance)
@@ -220,7 +216,7 @@ def time_parameterize(
     need = np.zeros(0)
     for round_ in range(REFINE_ROUNDS + 1):
         try:
-            speed_squared = _solve(tc, talgo, spline, grid, vlim, alim)
+            speed_squared = _solve(spline, grid, vlim, alim)
         except (ValueError, ArithmeticError, np.linalg.LinAlgError) as exc:
             return failure(f"TOPPRA failed: {exc}")
         if speed_squared is None:
@@ -367,40 +363,16 @@ def refine_gridpoints(grid: FloatArray, intervals: NDArray[np.bool_]) -> FloatAr
 
 
 def _solve(
-    tc: Any, talgo: Any, spline: Any, grid: FloatArray, vlim: FloatArray, alim: FloatArray
+    spline: CubicPath, grid: FloatArray, vlim: FloatArray, alim: FloatArray
 ) -> FloatArray | None:
-    """TOPPRA's squared path speeds at the gridpoints, at rest at both ends; None if infeasible."""
-    constraints = _constraints(tc, vlim, alim)
-    instance = talgo.TOPPRA(
-        constraints, spline, gridpoints=grid, parametrizer="ParametrizeConstAccel"
-    )
-    _, sd, _ = instance.compute_parameterization(0.0, 0.0)
-    if sd is None:
+    """TOPP-RA's squared path speeds at the gridpoints, at rest at both ends; None if infeasible."""
+    _, first, second = spline.derivatives(grid)
+    speed_squared = fastest_speed_squared(grid, first, second, vlim, alim)
+    # A stop at one gridpoint is a valid (if slow) profile; two in a row never end.
+    stopped = speed_squared <= 0.0
+    if not np.all(np.isfinite(speed_squared)) or np.any(stopped[:-1] & stopped[1:]):
         return None
-    sd = np.asarray(sd, dtype=float)
-    if not np.all(np.isfinite(sd)) or np.any(sd[1:-1] <= 0):
-        return None
-    return np.asarray(sd**2, dtype=float)
-
-
-_CONSTRAINT_CACHE: dict[bytes, list[Any]] = {}
-
-
-def _constraints(tc: Any, vlim: FloatArray, alim: FloatArray) -> list[Any]:
-    """TOPPRA's joint velocity and acceleration constraints, reused across calls.
-
-    Building them formats the limits into strings (about 1.5 ms); they hold no
-    per-path state, so the few limit sets a task uses are cached.
-    """
-    key = vlim.tobytes() + alim.tobytes()
-    if key not in _CONSTRAINT_CACHE:
-        if len(_CONSTRAINT_CACHE) >= 32:
-            _CONSTRAINT_CACHE.clear()
-        _CONSTRAINT_CACHE[key] = [
-            tc.JointVelocityConstraint(vlim),
-            tc.JointAccelerationConstraint(alim),
-        ]
-    return _CONSTRAINT_CACHE[key]
+    return speed_squared
 
 
 def _slowdown_per_interval(
@@ -456,58 +428,10 @@ def _sample_output(
 
 
 def preload() -> None:
-    """Import toppra (and the scipy parts it needs) now rather than at the first timing.
+    """Import what the first timing needs (scipy's LAPACK, ~0.2 s) now rather than then.
 
-    The import takes about 0.5 s. The compiler calls this while it builds a
-    task, so that the time goes to setting up, not to the first planned motion
-    (and so not to the task's planning time).
+    The compiler calls this while it builds a task, so that the time goes to
+    setting up, not to the first planned motion (and so not to the task's
+    planning time).
     """
-    _import_toppra()
-
-
-def _import_toppra() -> tuple[Any, Any, Any]:
-    """Import toppra without matplotlib.pyplot, which it only needs for plotting.
-
-    ``toppra.algorithm`` imports ``matplotlib.pyplot`` at module level (about
-    0.5 s, reference/deps.md). Unless pyplot is already loaded, an empty stub
-    stands in for it during the import and is removed afterwards, so a later
-    ``import matplotlib.pyplot`` still gets the real module.
-    """
-    stub: types.ModuleType | None = None
-    if "matplotlib.pyplot" not in sys.modules:
-        stub = types.ModuleType("matplotlib.pyplot", "taskc stub: toppra imported without pyplot")
-        sys.modules["matplotlib.pyplot"] = stub
-    try:
-        import toppra
-        import toppra.algorithm
-        import toppra.constraint
-        import toppra.solverwrapper
-
-        _memoize_available_solvers(toppra.solverwrapper)
-    finally:
-        if stub is not None and sys.modules.get("matplotlib.pyplot") is stub:
-            del sys.modules["matplotlib.pyplot"]
-            parent = sys.modules.get("matplotlib")
-            if parent is not None and getattr(parent, "pyplot", None) is stub:
-                delattr(parent, "pyplot")
-    return toppra, toppra.constraint, toppra.algorithm
-
-
-def _memoize_available_solvers(solverwrapper: Any) -> None:
-    """Let toppra look for its optional LP solvers once per process, not once per solve.
-
-    ``TOPPRA(...)`` calls ``toppra.solverwrapper.available_solvers()`` every time
-    it is built, and that searches the import path for four optional packages:
-    about a quarter of a short path's timing (measured, docs/performance.md).
-    Which packages are installed does not change while taskc runs.
-    """
-    original = solverwrapper.available_solvers
-    if getattr(original, "taskc_memoized", False):
-        return
-    answer = original(output_msg=False)
-
-    def available_solvers(output_msg: bool = True) -> Any:
-        return answer
-
-    available_solvers.taskc_memoized = True  # type: ignore[attr-defined]
-    solverwrapper.available_solvers = available_solvers
+    from scipy.linalg import lapack  # type: ignore[import-untyped]  # noqa: F401

@@ -200,26 +200,19 @@ def test_check_limits_describes_violations():
     assert check_limits(stuck, 1.0, 1.0)[0].startswith("times are not strictly increasing")
 
 
-def test_toppra_is_imported_lazily_and_pyplot_stays_real():
+def test_timing_imports_neither_toppra_nor_matplotlib():
     script = textwrap.dedent(
         """
         import sys
-        import numpy as np
         import taskc.timing
         from taskc.robot.trajectory import JointTrajectory
-        assert "toppra" not in sys.modules
         r = taskc.timing.time_parameterize(JointTrajectory(("a",), [[0.0], [1.0]]), 1.0, 1.0)
-        assert r.success and "toppra" in sys.modules
-        assert "matplotlib.pyplot" not in sys.modules
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        assert hasattr(plt, "plot")
-        print("ok")
+        assert r.success
+        print(sorted(m for m in sys.modules if m.split(".")[0] in ("toppra", "matplotlib")))
         """
     )
     done = subprocess.run(
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=60, check=False
     )
     assert done.returncode == 0, done.stderr
-    assert done.stdout.strip() == "ok"
+    assert done.stdout.strip() == "[]"
