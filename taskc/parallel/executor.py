@@ -22,14 +22,24 @@ result is there.
 Workers are forked (the task's tree, robot and collision worlds are then
 shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
 them at once, so Ctrl-C, a timeout or enough solutions stop them promptly.
+
+Given a ``recompile`` function, the workers outlive a plan: ``detach`` ends
+only the workers still busy (their work is for a search that is over) and
+``reattach`` hands the others a fresh tree of the same task, which each
+compiles for itself from the seed and checks against the scheduler's. A
+fresh fork first pays for every page it writes (copy-on-write: in the first
+job of a fresh worker, 40–60 ms on this 2-core machine against 3.5 ms for the
+same job in a warm process), so later plans of the same task start warm.
 """
 
 from __future__ import annotations
 
 import multiprocessing
 import os
+import pickle
 import time
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
@@ -39,6 +49,7 @@ from typing import Any
 from taskc.core.jobs import Job, replay
 from taskc.core.stage import Preempted, Stage
 from taskc.core.task import Task
+from taskc.parallel.layout import layout
 from taskc.parallel.wire import WorldTokens, dump_job, load_reply
 from taskc.parallel.worker import numerics, serve
 from taskc.robot.model import RobotModel
@@ -107,6 +118,8 @@ class ProcessExecutor:
         robot: The robot the task's scenes belong to (None for robot-free trees).
         jobs: Number of worker processes computing ahead (at least 1); one more
             computes the jobs the scheduler waits for.
+        recompile: The task's tree compiled anew for a seed (a tree like
+            ``task``'s); lets :meth:`reattach` reuse the workers for a later plan.
 
     Attributes:
         jobs_remote: Jobs whose results came from a worker.
@@ -116,12 +129,20 @@ class ProcessExecutor:
             the workers are ended (Linux only; empty elsewhere).
     """
 
-    def __init__(self, task: Task, robot: RobotModel | None, jobs: int) -> None:
+    def __init__(
+        self,
+        task: Task,
+        robot: RobotModel | None,
+        jobs: int,
+        *,
+        recompile: Callable[[int], Task] | None = None,
+    ) -> None:
         if jobs < 1:
             raise ValueError(f"jobs must be at least 1, not {jobs}")
         self.task = task
         self.robot = robot
         self.num_workers = jobs
+        self.recompile = recompile
         self.jobs_remote = 0
         self.jobs_local = 0
         self.jobs_wasted = 0
@@ -132,6 +153,8 @@ class ProcessExecutor:
         self._urgent: list[tuple[Any, _Pending]] = []
         self._consumed: dict[Any, Job] = {}  # keeps ids of consumed jobs from being reused
         self._next_id = 0
+        self._next_control = -1
+        self._layout: tuple[str, ...] = ()
         self._tokens = WorldTokens()
         self._index: dict[int, int] = {}
         self._safe: list[Stage] = []
@@ -153,52 +176,129 @@ class ProcessExecutor:
 
     def start(self) -> None:
         """Initialize the task, fork the workers and attach to the task."""
-        task = self.task
+        self._attach(self.task)
+        numerics()  # found here once, not in every worker
+        for i in range(self.num_workers + 1):
+            self._fork(ahead=i > 0)
+
+    def reattach(self, task: Task) -> None:
+        """Plan ``task``, a fresh compile of the same task, with the workers kept by ``detach``.
+
+        Each kept worker compiles the tree for ``task.seed`` itself (a few
+        milliseconds) and is retired if its tree differs from ``task``'s;
+        workers that were ended are forked again.
+
+        Raises:
+            ValueError: The executor has no ``recompile`` function.
+        """
+        if self.recompile is None:
+            raise ValueError("reattach needs the recompile function the workers build trees with")
+        self._attach(task)
+        message = pickle.dumps(("plan", task.seed))
+        for worker in self._workers:
+            control = self._next_control
+            self._next_control -= 1
+            try:
+                worker.conn.send_bytes(control.to_bytes(8, "little", signed=True) + message)
+            except OSError:
+                self._retire(worker)
+                continue
+            worker.in_flight.append(control)
+        self._workers = [w for w in self._workers if w.alive]
+        if not any(not w.ahead for w in self._workers):
+            self._fork(ahead=False)
+        while sum(w.ahead for w in self._workers) < self.num_workers:
+            self._fork(ahead=True)
+
+    def detach(self, *, finish: bool = False) -> None:
+        """End this plan; the workers are kept for :meth:`reattach`.
+
+        Args:
+            finish: Let busy workers finish their job (its result is dropped)
+                rather than end them now, so that they stay warm for the next
+                plan. The worker for awaited jobs is ended if busy either way.
+        """
+        for worker in self._workers:
+            if worker.in_flight and not (finish and worker.ahead):
+                self._retire(worker)
+        self._workers = [w for w in self._workers if w.alive]
+        self._forget()
+
+    def _attach(self, task: Task) -> None:
         if not task._initialized:
             task.init()
+        self.task = task
         stages = list(task.root.iter_stages())
         self._index = {id(s): i for i, s in enumerate(stages)}
         self._safe = [s for s in stages if s.parallel_safe]
-        numerics()  # found here once, not in every worker
-        context = multiprocessing.get_context("fork")
-        for i in range(self.num_workers + 1):
-            ahead = i > 0
-            ours, theirs = context.Pipe(duplex=True)
-            niceness = AHEAD_NICENESS if ahead else 0
-            process = context.Process(
-                target=serve,
-                args=(theirs, task, self.robot, [w.conn for w in self._workers], niceness),
-                daemon=True,
-                name="taskc-worker",
-            )
-            process.start()
-            theirs.close()
-            self._workers.append(_Worker(process, ours, ahead=ahead))
+        self._layout = layout(stages)
         task.executor = self
+
+    def _fork(self, *, ahead: bool) -> None:
+        """Start one worker with a copy of this process (and so of the attached tree)."""
+        context = multiprocessing.get_context("fork")
+        ours, theirs = context.Pipe(duplex=True)
+        process = context.Process(
+            target=serve,
+            args=(
+                theirs,
+                self.task,
+                self.robot,
+                [w.conn for w in self._workers],
+                AHEAD_NICENESS if ahead else 0,
+                self.recompile,
+            ),
+            daemon=True,
+            name="taskc-worker",
+        )
+        process.start()
+        theirs.close()
+        worker = _Worker(process, ours, ahead=ahead)
+        if not ahead:
+            self._workers.insert(0, worker)  # the awaited-job worker comes first
+        else:
+            self._workers.append(worker)
+
+    def _retire(self, worker: _Worker) -> None:
+        """End one worker now; a job it had is computed here when the search reaches it."""
+        rss = _peak_rss(worker.process.pid)
+        if rss is not None:
+            self.worker_peak_rss.append(rss)
+        if worker.process.is_alive():
+            worker.process.terminate()
+        self._end(worker)
+
+    def _end(self, worker: _Worker) -> None:
+        worker.process.join(timeout=5)
+        if worker.process.is_alive():
+            worker.process.kill()
+            worker.process.join(timeout=5)
+        worker.conn.close()
+        self._lost(worker)
 
     def close(self) -> None:
         """End the workers now (work in progress is dropped) and detach from the task."""
-        if self.task.executor is self:
-            self.task.executor = None
+        workers, self._workers = self._workers, []
         self.worker_peak_rss = [
-            rss for w in self._workers if (rss := _peak_rss(w.process.pid)) is not None
+            rss for w in workers if (rss := _peak_rss(w.process.pid)) is not None
         ]
-        for worker in self._workers:
+        for worker in workers:
             if worker.process.is_alive():
                 worker.process.terminate()
-        for worker in self._workers:
-            worker.process.join(timeout=5)
-            if worker.process.is_alive():
-                worker.process.kill()
-                worker.process.join(timeout=5)
-            worker.conn.close()
-            worker.alive = False
+        for worker in workers:
+            self._end(worker)
+        self._forget()
+
+    def _forget(self) -> None:
+        """Detach from the task and drop the bookkeeping of its search."""
+        if self.task.executor is self:
+            self.task.executor = None
         self.jobs_wasted += sum(1 for p in self._pending.values() if p.reply is not None)
-        self._workers = []
         self._pending.clear()
         self._handed_out.clear()
         self._by_id.clear()
         self._urgent.clear()
+        self._consumed.clear()
 
     @property
     def worker_pids(self) -> list[int]:
@@ -371,6 +471,11 @@ class ProcessExecutor:
                     self._lost(worker)
                     break
                 worker.in_flight.remove(job_id)
+                if job_id < 0:  # a worker's fresh tree: it must be the scheduler's
+                    if status != "ok" or payload != self._layout:
+                        self._retire(worker)
+                        break
+                    continue
                 entry = self._by_id.pop(job_id, None)
                 if entry is None:
                     continue

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import functools
 import os
+import pickle
 import signal
 import time
 import traceback
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -21,6 +22,7 @@ from taskc.core.jobs import Job, capturing
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 from taskc.core.task import Task
+from taskc.parallel.layout import layout
 from taskc.parallel.wire import dump_reply, load_job
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
@@ -62,12 +64,15 @@ def serve(
     robot: RobotModel | None,
     inherited: Sequence[Connection] = (),
     niceness: int = 0,
+    recompile: Callable[[int], Task] | None = None,
 ) -> None:
     """Answer jobs from ``conn`` until it closes or the scheduler dies (a worker's body).
 
     A job arrives as its id (8 bytes, little-endian) and the pickled job. Each
     reply is ``(job id, "ok", pickled sends)`` or ``(job id, "error", text)``;
-    the scheduler computes a job itself when its worker reports an error.
+    the scheduler computes a job itself when its worker reports an error. A
+    negative id brings ``("plan", seed)``: the next plan's tree, which this
+    worker compiles with ``recompile`` and answers with its layout.
 
     Args:
         conn: This worker's end of its pipe.
@@ -76,6 +81,7 @@ def serve(
         inherited: The scheduler's ends of other workers' pipes, inherited by the
             fork; closed here so that each pipe closes when the scheduler's end does.
         niceness: How much to lower this worker's CPU priority (``os.nice``).
+        recompile: Builds the task's tree for a seed (for the plans after the first).
     """
     for other in inherited:
         other.close()
@@ -99,6 +105,17 @@ def serve(
         if len(data) < 8:
             return
         job_id = int.from_bytes(data[:8], "little", signed=True)
+        if job_id < 0:
+            try:
+                task, stages = _fresh_tree(recompile, pickle.loads(data[8:]))
+                answer: tuple[int, str, Any] = (job_id, "ok", layout(stages))
+            except Exception:
+                answer = (job_id, "error", traceback.format_exc(limit=8))
+            try:
+                conn.send(answer)
+            except (BrokenPipeError, OSError):
+                return
+            continue
         try:
             _, index, kind, inputs, extra = load_job(data[8:], robot, worlds)
             stage = stages[index]
@@ -114,3 +131,16 @@ def serve(
             conn.send(reply)
         except (BrokenPipeError, OSError):
             return
+
+
+def _fresh_tree(
+    recompile: Callable[[int], Task] | None, message: tuple[str, int]
+) -> tuple[Task, list[Stage]]:
+    """The next plan's tree, compiled here and initialized, and its stages in order."""
+    kind, seed = message
+    if recompile is None or kind != "plan":
+        raise ValueError(f"this worker cannot start a plan from {message!r}")
+    task = recompile(seed)
+    task.init()
+    task.executor = None
+    return task, list(task.root.iter_stages())

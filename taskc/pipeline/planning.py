@@ -15,6 +15,7 @@ if TYPE_CHECKING:
 
 
 def _search(
+    task: Task,
     compiled: CompiledTask,
     max_solutions: int,
     timeout: float | None,
@@ -32,11 +33,18 @@ def _search(
     try:
         with interrupts.planning(core.preempt):
             if jobs > 1:
-                from taskc.parallel import ProcessExecutor
+                from taskc.pipeline.workers import executor_for
 
                 core.init()  # before the workers are forked: they copy the initialized tree
-                with ProcessExecutor(core, compiled.robot, jobs):
+                executor = executor_for(task, compiled, jobs)
+                finished = False
+                try:
                     status = core.plan(max_solutions, timeout)
+                    finished = status.value not in ("timed out", "preempted")
+                finally:
+                    # Enough solutions: a guess in progress may finish (warm for the next
+                    # plan); a timeout, Ctrl-C or an error ends busy workers at once.
+                    executor.detach(finish=finished)
             else:
                 status = core.plan(max_solutions, timeout)
     except InitError as error:
@@ -83,7 +91,7 @@ def run(
     flag = interrupts if interrupts is not None else Interrupts(signals=())
     compiled = task.compile(seed)
     workers = default_jobs() if jobs is None else jobs
-    status = _search(compiled, max_solutions, timeout, progress, flag, task.file, workers)
+    status = _search(task, compiled, max_solutions, timeout, progress, flag, task.file, workers)
     core = compiled.task
     with flag.deferred():
         try:

@@ -12,6 +12,7 @@ from taskc.pipeline.errors import TaskError, errors_only
 if TYPE_CHECKING:
     from taskc.compiler.build import CompiledTask
     from taskc.core.report import StageStatistics
+    from taskc.parallel import ProcessExecutor
     from taskc.pipeline.result import PlanResult
     from taskc.pipeline.signals import Interrupts
     from taskc.spec.task import TaskSpec
@@ -119,6 +120,21 @@ class Task:
     def __init__(self, loaded: LoadedTask, diagnostics: Sequence[Diagnostic] = ()) -> None:
         self._loaded = loaded
         self.warnings: tuple[Diagnostic, ...] = tuple(diagnostics)
+        self._workers: ProcessExecutor | None = None
+
+    def __getstate__(self) -> dict[str, Any]:
+        state = dict(self.__dict__)
+        state["_workers"] = None  # processes stay with this task
+        return state
+
+    def close(self) -> None:
+        """End the worker processes ``plan(jobs=N)`` keeps for the next plan, if any.
+
+        They also end when the task is garbage-collected or Python exits.
+        """
+        workers, self._workers = self._workers, None
+        if workers is not None:
+            workers.close()
 
     @classmethod
     def from_dict(
@@ -239,7 +255,8 @@ class Task:
                 motion, each connect pair) ahead of the search (default: one per
                 core; one more computes the job the search waits on); ``1``
                 searches in this process alone. The solutions do not depend on it
-                (:mod:`taskc.parallel`).
+                (:mod:`taskc.parallel`). The workers idle at the end are kept for
+                the task's next plan with as many (:meth:`close` ends them).
             interrupts: Catch SIGINT/SIGTERM: the first signal stops the search
                 after its current step and the result keeps what was found.
 

@@ -255,3 +255,58 @@ def test_a_worker_limits_blas_and_openmp_to_one_thread_and_the_scheduler_keeps_i
     child.join(timeout=60)
     assert threads and set(threads) == {1}
     assert [info["num_threads"] for info in threadpool_info()] == before
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
+    serial = _plan(_pick_place_like, 1)
+    first = _pick_place_like()
+    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: _pick_place_like())
+    executor.start()
+    try:
+        first.plan(max_solutions=2)
+        awaited = executor.worker_pids[0]
+        executor.detach(finish=True)
+        assert first.executor is None
+        second = _pick_place_like()
+        remote = executor.jobs_remote
+        executor.reattach(second)
+        assert second.executor is executor
+        assert executor.worker_pids[0] == awaited
+        assert len(executor.worker_pids) == 3
+        second.plan()
+        assert executor.jobs_remote > remote
+    finally:
+        executor.close()
+    assert _describe(second) == _describe(serial)
+
+
+def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged() -> None:
+    serial = _plan(_pick_place_like, 1)
+    first = _pick_place_like()
+    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: _with_alternatives())
+    executor.start()
+    try:
+        first.plan(max_solutions=1)
+        executor.detach()
+        kept = executor.worker_pids
+        second = _pick_place_like()
+        executor.reattach(second)
+        second.plan()
+    finally:
+        executor.close()
+    assert kept and not any(_alive(pid) for pid in kept)
+    assert _describe(second) == _describe(serial)
+
+
+def test_reattach_needs_a_recompile_function() -> None:
+    executor = ProcessExecutor(_pick_place_like(), None, 2)
+    with pytest.raises(ValueError, match="reattach needs the recompile function"):
+        executor.reattach(_pick_place_like())

@@ -1,0 +1,93 @@
+"""A task keeps its idle worker processes from one ``plan(jobs=N)`` to the next."""
+
+from __future__ import annotations
+
+import os
+import pickle
+from pathlib import Path
+
+import pytest
+
+import taskc
+from tests.parallel.test_parallel_tasks import _untimed_copy
+
+pytestmark = pytest.mark.slow
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    return True
+
+
+def _costs(result: taskc.PlanResult) -> list[float]:
+    return [s.cost for s in result.solutions]
+
+
+def test_later_plans_reuse_the_workers_and_find_the_serial_solutions(tmp_path: Path) -> None:
+    task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
+    serial = {seed: _costs(task.plan(3, seed=seed, jobs=1)) for seed in (1, 2)}
+    assert task._workers is None  # a serial plan starts none
+    try:
+        first = task.plan(3, seed=1, jobs=2)
+        workers = task._workers
+        assert workers is not None
+        awaited = workers.worker_pids[0]
+        second = task.plan(3, seed=2, jobs=2)
+        assert task._workers is workers
+        assert workers.worker_pids[0] == awaited  # the same process, warm
+        assert len(workers.worker_pids) == 3
+        again = task.plan(3, seed=1, jobs=2)
+    finally:
+        pids = task._workers.worker_pids if task._workers is not None else []
+        task.close()
+    assert _costs(first) == serial[1]
+    assert _costs(second) == serial[2]
+    assert _costs(again) == serial[1]
+    assert pids and not any(_alive(pid) for pid in pids)
+    assert task._workers is None
+
+
+def test_another_number_of_workers_replaces_them(tmp_path: Path) -> None:
+    task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
+    try:
+        task.plan(1, seed=1, jobs=2)
+        assert task._workers is not None
+        before = task._workers.worker_pids
+        task.plan(1, seed=1, jobs=3)
+        after = task._workers.worker_pids
+    finally:
+        task.close()
+    assert len(after) == 4
+    assert not set(before) & set(after)
+    assert not any(_alive(pid) for pid in before)
+
+
+def test_a_timeout_ends_the_busy_workers_and_the_next_plan_still_finds_the_solutions(
+    tmp_path: Path,
+) -> None:
+    task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
+    serial = _costs(task.plan(2, seed=4, jobs=1))
+    try:
+        cut = task.plan(0, seed=4, timeout=0.3, jobs=2)
+        assert cut.status in ("timed out", "solved")
+        workers = task._workers
+        assert workers is not None
+        assert all(not w.in_flight for w in workers._workers)  # nobody works on for it
+        result = task.plan(2, seed=4, jobs=2)
+    finally:
+        task.close()
+    assert _costs(result) == serial
+
+
+def test_a_task_with_workers_pickles_without_them(tmp_path: Path) -> None:
+    task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
+    try:
+        task.plan(1, seed=1, jobs=2)
+        copy = pickle.loads(pickle.dumps(task))
+    finally:
+        task.close()
+    assert copy == task
+    assert copy._workers is None
