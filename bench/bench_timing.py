@@ -1,4 +1,4 @@
-"""Benchmark: TOPPRA time parameterization of a 20-waypoint 7-DoF path (target <= 15 ms median)."""
+"""Benchmark: TOPP-RA time parameterization of a 20-waypoint 7-DoF path (target <= 15 ms median)."""
 
 from __future__ import annotations
 
@@ -94,7 +94,7 @@ def main() -> None:
     time_parameterize(JointTrajectory(NAMES, smooth_path(rng)), VELOCITY, ACCELERATION)
     first = time.perf_counter() - t0
 
-    print(f"first call (imports toppra): {first * 1e3:.0f} ms")
+    print(f"first call (imports scipy's LAPACK): {first * 1e3:.0f} ms")
     run("smooth 20-waypoint 7-DoF path (the target case, <= 15 ms)", smooth_path, rng, args.runs)
     run("RRT-like path, 4 vertices interpolated", corner_path, rng, args.runs)
     run("dense interpolated planner path", dense_path, rng, max(5, args.runs // 5))
