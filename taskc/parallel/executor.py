@@ -54,7 +54,10 @@ from taskc.parallel.wire import WorldTokens, dump_job, load_reply
 from taskc.parallel.worker import numerics, serve
 from taskc.robot.model import RobotModel
 
-__all__ = ["ProcessExecutor", "default_jobs"]
+__all__ = ["ProcessExecutor", "Recompile", "default_jobs"]
+
+Recompile = Callable[[int], tuple[Task, RobotModel | None]]
+"""The task's tree compiled anew for a seed, and the robot of its scenes."""
 
 _POLL_S = 0.05
 """How often a wait for a result looks at Ctrl-C and the deadline."""
@@ -93,6 +96,7 @@ class _Worker:
     in_flight: list[int] = field(default_factory=list)
     alive: bool = True
     ahead: bool = True  # computes guessed jobs; False: the jobs the scheduler waits for
+    plan: int = 0  # the id of the last plan message sent (negative; 0: none)
 
 
 @dataclass(eq=False)
@@ -119,7 +123,8 @@ class ProcessExecutor:
         jobs: Number of worker processes computing ahead (at least 1); one more
             computes the jobs the scheduler waits for.
         recompile: The task's tree compiled anew for a seed (a tree like
-            ``task``'s); lets :meth:`reattach` reuse the workers for a later plan.
+            ``task``'s) and its robot; lets :meth:`prepare` reuse the workers for a
+            later plan.
 
     Attributes:
         jobs_remote: Jobs whose results came from a worker.
@@ -131,15 +136,15 @@ class ProcessExecutor:
 
     def __init__(
         self,
-        task: Task,
+        task: Task | None,
         robot: RobotModel | None,
         jobs: int,
         *,
-        recompile: Callable[[int], Task] | None = None,
+        recompile: Recompile | None = None,
     ) -> None:
         if jobs < 1:
             raise ValueError(f"jobs must be at least 1, not {jobs}")
-        self.task = task
+        self.task: Task | None = task
         self.robot = robot
         self.num_workers = jobs
         self.recompile = recompile
@@ -176,26 +181,37 @@ class ProcessExecutor:
 
     def start(self) -> None:
         """Initialize the task, fork the workers and attach to the task."""
+        if self.task is None:
+            raise ValueError("start needs a task; use prepare and attach without one")
         self._attach(self.task)
         numerics()  # found here once, not in every worker
         for i in range(self.num_workers + 1):
             self._fork(ahead=i > 0)
 
-    def reattach(self, task: Task) -> None:
-        """Plan ``task``, a fresh compile of the same task, with the workers kept by ``detach``.
+    def prepare(self, seed: int) -> None:
+        """Announce the next plan: every worker compiles the task's tree for ``seed``.
 
-        Each kept worker compiles the tree for ``task.seed`` itself (a few
-        milliseconds) and is retired if its tree differs from ``task``'s;
-        workers that were ended are forked again.
+        Call it before this process compiles its own tree (the workers compile
+        meanwhile), then :meth:`attach` that tree. Workers that were ended are
+        forked again, without a tree: they build theirs, robot included, from
+        the message. Each answers with its tree's layout; one that differs
+        from the attached tree's is ended.
 
         Raises:
             ValueError: The executor has no ``recompile`` function.
         """
         if self.recompile is None:
-            raise ValueError("reattach needs the recompile function the workers build trees with")
-        self._attach(task)
-        message = pickle.dumps(("plan", task.seed))
+            raise ValueError("prepare needs the recompile function the workers build trees with")
+        numerics()  # found here once, not in every worker
+        self._workers = [w for w in self._workers if w.alive]
+        if not any(not w.ahead for w in self._workers):
+            self._fork(ahead=False, tree=False)
+        while sum(w.ahead for w in self._workers) < self.num_workers:
+            self._fork(ahead=True, tree=False)
+        message = pickle.dumps(("plan", seed))
+        self._tokens = WorldTokens()  # a worker forgets its worlds with the message
         for worker in self._workers:
+            worker.known = set()
             control = self._next_control
             self._next_control -= 1
             try:
@@ -204,11 +220,18 @@ class ProcessExecutor:
                 self._retire(worker)
                 continue
             worker.in_flight.append(control)
+            worker.plan = control
         self._workers = [w for w in self._workers if w.alive]
-        if not any(not w.ahead for w in self._workers):
-            self._fork(ahead=False)
-        while sum(w.ahead for w in self._workers) < self.num_workers:
-            self._fork(ahead=True)
+
+    def attach(self, task: Task, robot: RobotModel | None) -> None:
+        """Plan ``task`` (this process's compile of the tree announced by :meth:`prepare`)."""
+        self.robot = robot
+        self._attach(task)
+
+    def reattach(self, task: Task) -> None:
+        """:meth:`prepare` for ``task.seed``, then :meth:`attach` ``task`` (same robot)."""
+        self.prepare(task.seed)
+        self.attach(task, self.robot)
 
     def detach(self, *, finish: bool = False) -> None:
         """End this plan; the workers are kept for :meth:`reattach`.
@@ -234,16 +257,20 @@ class ProcessExecutor:
         self._layout = layout(stages)
         task.executor = self
 
-    def _fork(self, *, ahead: bool) -> None:
-        """Start one worker with a copy of this process (and so of the attached tree)."""
+    def _fork(self, *, ahead: bool, tree: bool = True) -> None:
+        """Start one worker, a copy of this process.
+
+        It has the attached tree, or (``tree`` False) none until a plan message
+        brings the seed to compile one.
+        """
         context = multiprocessing.get_context("fork")
         ours, theirs = context.Pipe(duplex=True)
         process = context.Process(
             target=serve,
             args=(
                 theirs,
-                self.task,
-                self.robot,
+                self.task if tree else None,
+                self.robot if tree else None,
                 [w.conn for w in self._workers],
                 AHEAD_NICENESS if ahead else 0,
                 self.recompile,
@@ -291,7 +318,7 @@ class ProcessExecutor:
 
     def _forget(self) -> None:
         """Detach from the task and drop the bookkeeping of its search."""
-        if self.task.executor is self:
+        if self.task is not None and self.task.executor is self:
             self.task.executor = None
         self.jobs_wasted += sum(1 for p in self._pending.values() if p.reply is not None)
         self._pending.clear()
@@ -360,7 +387,7 @@ class ProcessExecutor:
 
     # ----------------------------------------------------------------- internals
     def _check_stop(self) -> None:
-        if self.task.preempt_requested:
+        if self.task is not None and self.task.preempt_requested:
             raise Preempted
         if self._deadline is not None and time.perf_counter() >= self._deadline:
             raise Preempted
@@ -472,10 +499,10 @@ class ProcessExecutor:
                     break
                 worker.in_flight.remove(job_id)
                 if job_id < 0:  # a worker's fresh tree: it must be the scheduler's
-                    if status != "ok" or payload != self._layout:
+                    if job_id == worker.plan and (status != "ok" or payload != self._layout):
                         self._retire(worker)
                         break
-                    continue
+                    continue  # or the answer to a plan announced before, never attached
                 entry = self._by_id.pop(job_id, None)
                 if entry is None:
                     continue

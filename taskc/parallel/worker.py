@@ -3,7 +3,9 @@
 Workers are forked from the scheduler after the task is initialized, so each
 holds the compiled tree, the robot and the collision worlds from the start
 (nothing is loaded twice) and never touches the scheduler's search graph: a
-job names a stage by its index in the tree and brings its input states.
+job names a stage by its index in the tree and brings its input states. For
+a later plan of the same task, a plan message brings the seed and the worker
+compiles that plan's tree itself.
 """
 
 from __future__ import annotations
@@ -60,11 +62,11 @@ _PARENT_CHECK_S = 1.0
 
 def serve(
     conn: Connection,
-    task: Task,
+    task: Task | None,
     robot: RobotModel | None,
     inherited: Sequence[Connection] = (),
     niceness: int = 0,
-    recompile: Callable[[int], Task] | None = None,
+    recompile: Callable[[int], tuple[Task, RobotModel | None]] | None = None,
 ) -> None:
     """Answer jobs from ``conn`` until it closes or the scheduler dies (a worker's body).
 
@@ -76,7 +78,8 @@ def serve(
 
     Args:
         conn: This worker's end of its pipe.
-        task: The forked task (its tree is this worker's copy).
+        task: The forked task (its tree is this worker's copy), or None: the
+            first message is then a plan's, and the worker compiles its own.
         robot: The robot of the task's scenes.
         inherited: The scheduler's ends of other workers' pipes, inherited by the
             fork; closed here so that each pipe closes when the scheduler's end does.
@@ -91,8 +94,10 @@ def serve(
     parent = os.getppid()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the scheduler's to handle
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    task.executor = None  # jobs run here, never handed on
-    stages: list[Stage] = list(task.root.iter_stages())
+    stages: list[Stage] = []
+    if task is not None:
+        task.executor = None  # jobs run here, never handed on
+        stages = list(task.root.iter_stages())
     worlds: dict[int, PlanningScene] = {}
     while True:
         try:
@@ -107,7 +112,8 @@ def serve(
         job_id = int.from_bytes(data[:8], "little", signed=True)
         if job_id < 0:
             try:
-                task, stages = _fresh_tree(recompile, pickle.loads(data[8:]))
+                worlds.clear()  # the scheduler numbers a plan's worlds afresh
+                task, robot, stages = _fresh_tree(recompile, pickle.loads(data[8:]))
                 answer: tuple[int, str, Any] = (job_id, "ok", layout(stages))
             except Exception:
                 answer = (job_id, "error", traceback.format_exc(limit=8))
@@ -134,13 +140,13 @@ def serve(
 
 
 def _fresh_tree(
-    recompile: Callable[[int], Task] | None, message: tuple[str, int]
-) -> tuple[Task, list[Stage]]:
-    """The next plan's tree, compiled here and initialized, and its stages in order."""
+    recompile: Callable[[int], tuple[Task, RobotModel | None]] | None, message: tuple[str, int]
+) -> tuple[Task, RobotModel | None, list[Stage]]:
+    """The next plan's tree, compiled here and initialized, its robot and its stages in order."""
     kind, seed = message
     if recompile is None or kind != "plan":
         raise ValueError(f"this worker cannot start a plan from {message!r}")
-    task = recompile(seed)
+    task, robot = recompile(seed)
     task.init()
     task.executor = None
-    return task, list(task.root.iter_stages())
+    return task, robot, list(task.root.iter_stages())

@@ -11,6 +11,7 @@ from taskc.pipeline.signals import Interrupts
 
 if TYPE_CHECKING:
     from taskc.compiler.build import CompiledTask
+    from taskc.parallel import ProcessExecutor
     from taskc.pipeline.task import ProgressCallback, Task
 
 
@@ -21,8 +22,8 @@ def _search(
     timeout: float | None,
     progress: ProgressCallback | None,
     interrupts: Interrupts,
-    file: str,
     jobs: int,
+    prepared: ProcessExecutor | None,
 ) -> Status:
     """Run the search (in ``jobs`` worker processes when more than one); how it ended."""
     core = compiled.task
@@ -33,10 +34,10 @@ def _search(
     try:
         with interrupts.planning(core.preempt):
             if jobs > 1:
-                from taskc.pipeline.workers import executor_for
+                from taskc.pipeline.workers import attached_workers
 
-                core.init()  # before the workers are forked: they copy the initialized tree
-                executor = executor_for(task, compiled, jobs)
+                core.init()
+                executor = attached_workers(task, compiled, jobs, prepared)
                 finished = False
                 try:
                     status = core.plan(max_solutions, timeout)
@@ -48,7 +49,7 @@ def _search(
             else:
                 status = core.plan(max_solutions, timeout)
     except InitError as error:
-        raise TaskError([Diagnostic(file, 0, 0, p, m) for p, m in error.errors]) from None
+        raise TaskError([Diagnostic(task.file, 0, 0, p, m) for p, m in error.errors]) from None
     except KeyboardInterrupt:
         if not interrupts.received:
             raise  # not ours: the caller asked for no signal handling
@@ -89,9 +90,19 @@ def run(
     from taskc.record.export import export_solutions, robot_reference
 
     flag = interrupts if interrupts is not None else Interrupts(signals=())
-    compiled = task.compile(seed)
     workers = default_jobs() if jobs is None else jobs
-    status = _search(task, compiled, max_solutions, timeout, progress, flag, task.file, workers)
+    prepared = None
+    if workers > 1:
+        from taskc.pipeline.workers import prepared_workers
+
+        prepared = prepared_workers(task, workers, seed)  # they compile while this one does
+    try:
+        compiled = task.compile(seed)
+    except BaseException:
+        if prepared is not None:
+            prepared.detach()
+        raise
+    status = _search(task, compiled, max_solutions, timeout, progress, flag, workers, prepared)
     core = compiled.task
     with flag.deferred():
         try:

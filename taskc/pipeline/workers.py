@@ -1,11 +1,12 @@
 """The worker processes a task keeps from one ``plan(jobs=N)`` to the next.
 
 The first parallel plan of a :class:`~taskc.pipeline.task.Task` forks its
-workers; later plans with the same number of workers reuse the ones that were
-idle when the previous search ended (each compiles the new tree itself, see
-:meth:`~taskc.parallel.ProcessExecutor.reattach`), so they start with their
-caches and pages warm. ``Task.close()``, the task's garbage collection or the
-end of Python ends them.
+workers from the compiled tree; later plans with the same number of workers
+reuse the ones that were idle when the previous search ended: each compiles
+the new tree itself while the scheduler compiles its own (see
+:meth:`~taskc.parallel.ProcessExecutor.prepare`), and starts with its caches
+and pages warm. ``Task.close()``, the
+task's garbage collection or the end of Python ends them.
 """
 
 from __future__ import annotations
@@ -18,23 +19,42 @@ if TYPE_CHECKING:
     from taskc.core.task import Task as CoreTask
     from taskc.parallel import ProcessExecutor
     from taskc.pipeline.task import Task
+    from taskc.robot.model import RobotModel
 
 
-def executor_for(task: Task, compiled: CompiledTask, jobs: int) -> ProcessExecutor:
-    """The workers of ``task`` attached to this plan's tree, forked if there are none.
+def prepared_workers(task: Task, jobs: int, seed: int) -> ProcessExecutor | None:
+    """The kept workers of ``task``, told to compile its tree for ``seed``; None if there are none.
+
+    Call before this process compiles the tree: the workers compile theirs
+    meanwhile. Workers kept for another ``jobs`` are ended.
 
     Args:
-        task: The task being planned (it keeps the workers).
-        compiled: This plan's tree (initialized).
+        task: The task about to be planned (it keeps the workers).
         jobs: Workers computing ahead.
+        seed: The plan's seed.
     """
+    kept = task._workers
+    if kept is None or kept.num_workers != jobs:
+        task.close()
+        return None
+    kept.prepare(seed)
+    return kept
+
+
+def attached_workers(
+    task: Task, compiled: CompiledTask, jobs: int, prepared: ProcessExecutor | None
+) -> ProcessExecutor:
+    """Workers attached to this plan's initialized tree: the prepared ones, or new forks.
+
+    New workers are forked from this process with the tree, robot and worlds
+    (copy-on-write): a worker compiling and loading its own robot instead was
+    not ready before the first solution (docs/performance.md).
+    """
+    if prepared is not None:
+        prepared.attach(compiled.task, compiled.robot)
+        return prepared
     from taskc.parallel import ProcessExecutor
 
-    kept = task._workers
-    if kept is not None and kept.num_workers == jobs and kept.robot is compiled.robot:
-        kept.reattach(compiled.task)
-        return kept
-    task.close()
     executor = ProcessExecutor(
         compiled.task, compiled.robot, jobs, recompile=_Recompile(weakref.ref(task))
     )
@@ -45,13 +65,14 @@ def executor_for(task: Task, compiled: CompiledTask, jobs: int) -> ProcessExecut
 
 
 class _Recompile:
-    """``seed -> tree`` of a task held weakly (the workers must not keep the task alive)."""
+    """``seed -> (tree, robot)`` of a task held weakly (workers must not keep it alive)."""
 
     def __init__(self, task: weakref.ref[Task]) -> None:
         self._task = task
 
-    def __call__(self, seed: int) -> CoreTask:
+    def __call__(self, seed: int) -> tuple[CoreTask, RobotModel]:
         task = self._task()
         if task is None:
             raise RuntimeError("the task these workers plan is gone")
-        return task.compile(seed).task
+        compiled = task.compile(seed)
+        return compiled.task, compiled.robot

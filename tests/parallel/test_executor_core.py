@@ -268,7 +268,7 @@ def _alive(pid: int) -> bool:
 def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
     serial = _plan(_pick_place_like, 1)
     first = _pick_place_like()
-    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: _pick_place_like())
+    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: (_pick_place_like(), None))
     executor.start()
     try:
         first.plan(max_solutions=2)
@@ -291,7 +291,7 @@ def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
 def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged() -> None:
     serial = _plan(_pick_place_like, 1)
     first = _pick_place_like()
-    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: _with_alternatives())
+    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: (_with_alternatives(), None))
     executor.start()
     try:
         first.plan(max_solutions=1)
@@ -308,5 +308,5 @@ def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged(
 
 def test_reattach_needs_a_recompile_function() -> None:
     executor = ProcessExecutor(_pick_place_like(), None, 2)
-    with pytest.raises(ValueError, match="reattach needs the recompile function"):
+    with pytest.raises(ValueError, match="prepare needs the recompile function"):
         executor.reattach(_pick_place_like())
