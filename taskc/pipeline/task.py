@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import weakref
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -121,10 +122,11 @@ class Task:
         self._loaded = loaded
         self.warnings: tuple[Diagnostic, ...] = tuple(diagnostics)
         self._workers: ProcessExecutor | None = None
+        self._workers_finalizer: weakref.finalize[Any, Any] | None = None
 
     def __getstate__(self) -> dict[str, Any]:
         state = dict(self.__dict__)
-        state["_workers"] = None  # processes stay with this task
+        state["_workers"] = state["_workers_finalizer"] = None  # processes stay with this task
         return state
 
     def close(self) -> None:
@@ -133,6 +135,9 @@ class Task:
         They also end when the task is garbage-collected or Python exits.
         """
         workers, self._workers = self._workers, None
+        finalizer, self._workers_finalizer = self._workers_finalizer, None
+        if finalizer is not None:
+            finalizer.detach()
         if workers is not None:
             workers.close()
 

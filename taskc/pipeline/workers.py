@@ -60,7 +60,7 @@ def attached_workers(
     )
     executor.start()
     task._workers = executor
-    weakref.finalize(task, executor.close)
+    task._workers_finalizer = weakref.finalize(task, executor.close)
     return executor
 
 

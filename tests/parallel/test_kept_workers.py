@@ -91,3 +91,16 @@ def test_a_task_with_workers_pickles_without_them(tmp_path: Path) -> None:
         task.close()
     assert copy == task
     assert copy._workers is None
+
+
+def test_dropping_the_task_ends_its_workers(tmp_path: Path) -> None:
+    import gc
+
+    task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
+    result = task.plan(1, seed=1, jobs=2)
+    assert task._workers is not None
+    pids = task._workers.worker_pids
+    assert pids and all(_alive(pid) for pid in pids)
+    del task, result
+    gc.collect()
+    assert not any(_alive(pid) for pid in pids)
