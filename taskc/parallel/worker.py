@@ -110,27 +110,21 @@ def serve(
         if len(data) < 8:
             return
         job_id = int.from_bytes(data[:8], "little", signed=True)
-        if job_id < 0:
-            try:
+        reply: tuple[int, str, Any]
+        try:
+            if job_id < 0:  # the next plan: build its tree
                 worlds.clear()  # the scheduler numbers a plan's worlds afresh
                 task, robot, stages = _fresh_tree(recompile, pickle.loads(data[8:]))
-                answer: tuple[int, str, Any] = (job_id, "ok", layout(stages))
-            except Exception:
-                answer = (job_id, "error", traceback.format_exc(limit=8))
-            try:
-                conn.send(answer)
-            except (BrokenPipeError, OSError):
-                return
-            continue
-        try:
-            _, index, kind, inputs, extra = load_job(data[8:], robot, worlds)
-            stage = stages[index]
-            states = tuple(InterfaceState(scene, props) for scene, props in inputs)
-            t0 = time.perf_counter()
-            with capturing(stage) as sent:
-                stage.execute_job(Job(kind, states, extra))
-            sent.seconds = time.perf_counter() - t0
-            reply: tuple[int, str, bytes | str] = (job_id, "ok", dump_reply(sent, states, stage))
+                reply = (job_id, "ok", layout(stages))
+            else:
+                _, index, kind, inputs, extra = load_job(data[8:], robot, worlds)
+                stage = stages[index]
+                states = tuple(InterfaceState(scene, props) for scene, props in inputs)
+                t0 = time.perf_counter()
+                with capturing(stage) as sent:
+                    stage.execute_job(Job(kind, states, extra))
+                sent.seconds = time.perf_counter() - t0
+                reply = (job_id, "ok", dump_reply(sent, states, stage))
         except Exception:
             reply = (job_id, "error", traceback.format_exc(limit=8))
         try:

@@ -24,6 +24,7 @@ from taskc.core import (
 )
 from taskc.core.flags import Direction
 from taskc.parallel import ProcessExecutor
+from tests.parallel.processes import alive
 
 
 def _h(*parts: object) -> int:
@@ -257,14 +258,6 @@ def test_a_worker_limits_blas_and_openmp_to_one_thread_and_the_scheduler_keeps_i
     assert [info["num_threads"] for info in threadpool_info()] == before
 
 
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return True
-
-
 def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
     serial = _plan(_pick_place_like, 1)
     first = _pick_place_like()
@@ -302,7 +295,7 @@ def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged(
         second.plan()
     finally:
         executor.close()
-    assert kept and not any(_alive(pid) for pid in kept)
+    assert kept and not any(alive(pid) for pid in kept)
     assert _describe(second) == _describe(serial)
 
 

@@ -2,24 +2,16 @@
 
 from __future__ import annotations
 
-import os
 import pickle
 from pathlib import Path
 
 import pytest
 
 import taskc
+from tests.parallel.processes import alive
 from tests.parallel.test_parallel_tasks import _untimed_copy
 
 pytestmark = pytest.mark.slow
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return True
 
 
 def _costs(result: taskc.PlanResult) -> list[float]:
@@ -46,7 +38,7 @@ def test_later_plans_reuse_the_workers_and_find_the_serial_solutions(tmp_path: P
     assert _costs(first) == serial[1]
     assert _costs(second) == serial[2]
     assert _costs(again) == serial[1]
-    assert pids and not any(_alive(pid) for pid in pids)
+    assert pids and not any(alive(pid) for pid in pids)
     assert task._workers is None
 
 
@@ -62,7 +54,7 @@ def test_another_number_of_workers_replaces_them(tmp_path: Path) -> None:
         task.close()
     assert len(after) == 4
     assert not set(before) & set(after)
-    assert not any(_alive(pid) for pid in before)
+    assert not any(alive(pid) for pid in before)
 
 
 def test_a_timeout_ends_the_busy_workers_and_the_next_plan_still_finds_the_solutions(
@@ -100,7 +92,7 @@ def test_dropping_the_task_ends_its_workers(tmp_path: Path) -> None:
     result = task.plan(1, seed=1, jobs=2)
     assert task._workers is not None
     pids = task._workers.worker_pids
-    assert pids and all(_alive(pid) for pid in pids)
+    assert pids and all(alive(pid) for pid in pids)
     del task, result
     gc.collect()
-    assert not any(_alive(pid) for pid in pids)
+    assert not any(alive(pid) for pid in pids)
