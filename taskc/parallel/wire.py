@@ -4,11 +4,12 @@ Both directions are pickles with persistent ids for the objects that must not
 be copied wholesale:
 
 - a :class:`~taskc.scene.PlanningScene` travels as its parts (joint state,
-  objects, attached objects, ACM). The parts other than the joint state are
-  sent to a worker once per distinct world (a *world token*); after that a
-  scene is ``(token, q)``. A scene in a reply that shares its parts with one
-  of the job's input scenes comes back as ``(input index, q)`` and is derived
-  from this process's input scene, so collision worlds stay shared.
+  objects, attached objects, ACM as its change of the robot's default). The
+  parts other than the joint state are sent to a worker once per distinct
+  world (a *world token*); after that a scene is ``(token, q)``. A scene in
+  a reply that shares its parts with one of the job's input scenes comes
+  back as ``(input index, q)`` and is derived from this process's input
+  scene, so collision worlds stay shared.
 - the job's input states come back as references, the job's stage (a
   sub-solution's creator) as a reference, the robot never travels.
 """
@@ -29,6 +30,8 @@ from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
+from taskc.scene.acm import AllowedCollisionMatrix
+from taskc.scene.robot_info import robot_info
 
 __all__ = ["JobMessage", "WorldTokens", "dump_job", "dump_reply", "load_job", "load_reply"]
 
@@ -42,12 +45,12 @@ solutions (and through them to the whole search graph) stay behind.
 _Parts = tuple[Any, tuple[Any, ...], tuple[Any, ...], Any]
 
 
-def _parts(scene: PlanningScene) -> _Parts:
+def _parts(scene: PlanningScene, acm: Any = None) -> _Parts:
     return (
         np.asarray(scene.q, dtype=float),
         tuple(scene.objects.values()),
         tuple(scene.attached.values()),
-        scene.acm,
+        scene.acm if acm is None else acm,
     )
 
 
@@ -55,7 +58,43 @@ def _build(robot: RobotModel | None, parts: _Parts) -> PlanningScene:
     if robot is None:
         raise pickle.UnpicklingError("a planning scene needs the executor's robot")
     q, objects, attached, acm = parts
+    if isinstance(acm, AcmChange):
+        acm = acm.applied(robot_info(robot).default_acm)
     return PlanningScene(robot, q, objects, attached, acm)
+
+
+class AcmChange:
+    """A scene's ACM as its difference from the robot's default one (both sides know that).
+
+    A robot's ACM has hundreds of entries (Baxter: 397, about 12 KB as text), and
+    each allow or forbid makes a new one: sent whole, they were most of what a
+    worker received (``bimanual_pick``: 1.8 of 1.9 MB a plan).
+
+    Attributes:
+        changed: ``(a, b) -> allowed``, or None for an entry of the default the
+            matrix does not have.
+        defaults: The matrix's per-name defaults.
+    """
+
+    __slots__ = ("changed", "defaults")
+
+    def __init__(self, acm: AllowedCollisionMatrix, default: AllowedCollisionMatrix) -> None:
+        """The difference of ``acm`` from ``default``."""
+        self.changed = {(a, b): acm.entry(a, b) for a, b in sorted(acm.differing_pairs(default))}
+        self.defaults = dict(acm.defaults())
+
+    def applied(self, default: AllowedCollisionMatrix) -> AllowedCollisionMatrix:
+        """The matrix: ``default``'s entries with the changes, and the defaults."""
+        return default.changed(self.changed, self.defaults)
+
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        return (_acm_change, (self.changed, self.defaults))
+
+
+def _acm_change(changed: dict[tuple[str, str], bool | None], defaults: dict[str, bool]) -> Any:
+    change = AcmChange.__new__(AcmChange)
+    change.changed, change.defaults = changed, defaults
+    return change
 
 
 def _proxy(mapping: dict[Any, Any]) -> MappingProxyType[Any, Any]:
@@ -91,6 +130,7 @@ class WorldTokens:
     def __init__(self) -> None:
         self._tokens: dict[tuple[int, int, int], int] = {}
         self._alive: list[object] = []
+        self._changes: dict[int, AcmChange] = {}
 
     def token(self, scene: PlanningScene) -> int:
         """The token of ``scene``'s world (a new one the first time it is seen)."""
@@ -100,6 +140,14 @@ class WorldTokens:
             token = self._tokens[ident] = len(self._tokens)
             self._alive.append((scene.objects, scene.attached, scene.acm))
         return token
+
+    def parts(self, scene: PlanningScene) -> _Parts:
+        """The parts of ``scene`` to send, its ACM as a change of the robot's default."""
+        acm = scene.acm
+        change = self._changes.get(id(acm))
+        if change is None:  # the matrix is kept alive with its world's token
+            change = self._changes[id(acm)] = AcmChange(acm, robot_info(scene.robot).default_acm)
+        return _parts(scene, change)
 
 
 class _JobPickler(pickle.Pickler):
@@ -117,7 +165,7 @@ class _JobPickler(pickle.Pickler):
             if token in self._known:
                 return ("w", token, np.asarray(obj.q, dtype=float))
             self._known.add(token)
-            return ("W", token, _parts(obj))
+            return ("W", token, self._tokens.parts(obj))
         if isinstance(obj, RobotModel):
             return ("robot",)
         if isinstance(obj, Stage):

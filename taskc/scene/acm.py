@@ -76,6 +76,22 @@ class AllowedCollisionMatrix:
             return entry
         return self._defaults.get(a, False) or self._defaults.get(b, False)
 
+    def entry(self, a: str, b: str) -> bool | None:
+        """The explicit entry of the pair, or None if it has none (defaults decide)."""
+        return self._entries.get(_key(a, b))
+
+    def changed(
+        self, entries: Mapping[tuple[str, str], bool | None], defaults: Mapping[str, bool]
+    ) -> AllowedCollisionMatrix:
+        """This matrix's entries with ``entries`` set (None: removed), and ``defaults``."""
+        updated = dict(self._entries)
+        for (a, b), value in entries.items():
+            if value is None:
+                updated.pop(_key(a, b), None)
+            else:
+                updated[_key(a, b)] = bool(value)
+        return AllowedCollisionMatrix._of(updated, defaults)
+
     def _with_pairs(
         self, first: str | Iterable[str], second: str | Iterable[str], value: bool
     ) -> AllowedCollisionMatrix:

@@ -37,3 +37,28 @@ def test_an_acm_sent_again_or_edited_arrives_equal(name: str) -> None:
         *_, (received,) = load_job(data, None, {})
         assert received == sent
         assert list(received.entries()) == list(sent.entries())
+
+
+def test_a_scene_arrives_with_its_acm_and_only_the_acm_change_travels() -> None:
+    from taskc.robot import load_robot
+    from taskc.scene import Box, CollisionObject, PlanningScene
+    from taskc.scene.robot_info import robot_info
+
+    robot = load_robot("panda")
+    default = robot_info(robot).default_acm
+    first, second, untouched = sorted(default.entries())[:3]  # SRDF-disabled pairs
+    box = CollisionObject("box", Box((0.1, 0.1, 0.1)))
+    scene = PlanningScene(robot, robot.state("ready"), [box])
+    edited = (
+        scene.allow("box", "panda_hand").forbid(first[0], first[1]).allow_all("panda_leftfinger")
+    )
+    edited = PlanningScene(robot, edited.q, [box], acm=edited.acm.forbid(second[0], second[1]))
+    tokens, known, worlds = WorldTokens(), set(), {}
+    for sent in (scene, edited, edited):
+        data = dump_job((0, 0, "forward", ((sent, {}),), ()), tokens, known)
+        _, _, _, ((received, _),), _ = load_job(data, robot, worlds)
+        assert received.acm == sent.acm
+        assert list(received.acm.entries()) == list(sent.acm.entries())
+        assert dict(received.acm.defaults()) == dict(sent.acm.defaults())
+        # The change travels, not the robot's whole matrix (once one text of entries).
+        assert f"{untouched[0]}\t{untouched[1]}".encode() not in data
