@@ -24,12 +24,13 @@ shared copy-on-write, loaded once); they ignore SIGINT, and ``close`` ends
 them at once, so Ctrl-C, a timeout or enough solutions stop them promptly.
 
 Given a ``recompile`` function, the workers outlive a plan: ``detach`` ends
-only the workers still busy (their work is for a search that is over) and
-``reattach`` hands the others a fresh tree of the same task, which each
-compiles for itself from the seed and checks against the scheduler's. A
-fresh fork first pays for every page it writes (copy-on-write: in the first
-job of a fresh worker, 40–60 ms on this 2-core machine against 3.5 ms for the
-same job in a warm process), so later plans of the same task start warm.
+the workers still busy (or, after enough solutions, lets the guessing ones
+finish) and ``prepare`` tells the others the next plan's seed; each compiles
+that tree itself while the scheduler compiles its own, and its layout is
+checked against the tree ``attach`` gives. A fresh fork first pays for every
+page it writes (copy-on-write: in the first job of a fresh worker, 40–60 ms
+on this 2-core machine against 3.5 ms for the same job in a warm process),
+so later plans of the same task start warm.
 """
 
 from __future__ import annotations
@@ -193,9 +194,9 @@ class ProcessExecutor:
 
         Call it before this process compiles its own tree (the workers compile
         meanwhile), then :meth:`attach` that tree. Workers that were ended are
-        forked again, without a tree: they build theirs, robot included, from
-        the message. Each answers with its tree's layout; one that differs
-        from the attached tree's is ended.
+        forked again, without a tree: they compile theirs from the message too.
+        Each answers with its tree's layout; one that differs from the
+        attached tree's is ended.
 
         Raises:
             ValueError: The executor has no ``recompile`` function.
@@ -234,7 +235,7 @@ class ProcessExecutor:
         self.attach(task, self.robot)
 
     def detach(self, *, finish: bool = False) -> None:
-        """End this plan; the workers are kept for :meth:`reattach`.
+        """End this plan; the workers are kept for :meth:`prepare`.
 
         Args:
             finish: Let busy workers finish their job (its result is dropped)
