@@ -50,9 +50,8 @@ from typing import Any
 from taskc.core.jobs import Job, replay
 from taskc.core.stage import Preempted, Stage
 from taskc.core.task import Task
-from taskc.parallel.layout import layout
 from taskc.parallel.wire import WorldTokens, dump_job, load_reply
-from taskc.parallel.worker import numerics, serve
+from taskc.parallel.worker import layout, numerics, serve
 from taskc.robot.model import RobotModel
 
 __all__ = ["ProcessExecutor", "Recompile", "default_jobs"]
@@ -228,11 +227,6 @@ class ProcessExecutor:
         """Plan ``task`` (this process's compile of the tree announced by :meth:`prepare`)."""
         self.robot = robot
         self._attach(task)
-
-    def reattach(self, task: Task) -> None:
-        """:meth:`prepare` for ``task.seed``, then :meth:`attach` ``task`` (same robot)."""
-        self.prepare(task.seed)
-        self.attach(task, self.robot)
 
     def detach(self, *, finish: bool = False) -> None:
         """End this plan; the workers are kept for :meth:`prepare`.

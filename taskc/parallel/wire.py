@@ -20,6 +20,7 @@ import copyreg
 import io
 import pickle
 from collections.abc import Sequence
+from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any
 
@@ -63,6 +64,7 @@ def _build(robot: RobotModel | None, parts: _Parts) -> PlanningScene:
     return PlanningScene(robot, q, objects, attached, acm)
 
 
+@dataclass(frozen=True, slots=True)
 class AcmChange:
     """A scene's ACM as its difference from the robot's default one (both sides know that).
 
@@ -76,25 +78,18 @@ class AcmChange:
         defaults: The matrix's per-name defaults.
     """
 
-    __slots__ = ("changed", "defaults")
+    changed: dict[tuple[str, str], bool | None]
+    defaults: dict[str, bool]
 
-    def __init__(self, acm: AllowedCollisionMatrix, default: AllowedCollisionMatrix) -> None:
+    @classmethod
+    def of(cls, acm: AllowedCollisionMatrix, default: AllowedCollisionMatrix) -> AcmChange:
         """The difference of ``acm`` from ``default``."""
-        self.changed = {(a, b): acm.entry(a, b) for a, b in sorted(acm.differing_pairs(default))}
-        self.defaults = dict(acm.defaults())
+        pairs = sorted(acm.differing_pairs(default))
+        return cls({(a, b): acm.entry(a, b) for a, b in pairs}, dict(acm.defaults()))
 
     def applied(self, default: AllowedCollisionMatrix) -> AllowedCollisionMatrix:
         """The matrix: ``default``'s entries with the changes, and the defaults."""
         return default.changed(self.changed, self.defaults)
-
-    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
-        return (_acm_change, (self.changed, self.defaults))
-
-
-def _acm_change(changed: dict[tuple[str, str], bool | None], defaults: dict[str, bool]) -> Any:
-    change = AcmChange.__new__(AcmChange)
-    change.changed, change.defaults = changed, defaults
-    return change
 
 
 def _proxy(mapping: dict[Any, Any]) -> MappingProxyType[Any, Any]:
@@ -146,7 +141,7 @@ class WorldTokens:
         acm = scene.acm
         change = self._changes.get(id(acm))
         if change is None:  # the matrix is kept alive with its world's token
-            change = self._changes[id(acm)] = AcmChange(acm, robot_info(scene.robot).default_acm)
+            change = self._changes[id(acm)] = AcmChange.of(acm, robot_info(scene.robot).default_acm)
         return _parts(scene, change)
 
 

@@ -16,7 +16,7 @@ import pickle
 import signal
 import time
 import traceback
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from multiprocessing.connection import Connection
 from typing import Any
 
@@ -24,12 +24,11 @@ from taskc.core.jobs import Job, capturing
 from taskc.core.stage import Stage
 from taskc.core.state import InterfaceState
 from taskc.core.task import Task
-from taskc.parallel.layout import layout
 from taskc.parallel.wire import dump_reply, load_job
 from taskc.robot.model import RobotModel
 from taskc.scene import PlanningScene
 
-__all__ = ["numerics", "one_thread_numerics", "serve"]
+__all__ = ["layout", "numerics", "one_thread_numerics", "serve"]
 
 
 @functools.cache
@@ -131,6 +130,14 @@ def serve(
             conn.send(reply)
         except (BrokenPipeError, OSError):
             return
+
+
+def layout(stages: Iterable[Stage]) -> tuple[str, ...]:
+    """What a worker's own compile of a tree must match: each stage's type and name, in order.
+
+    Jobs name their stage by its position in the tree.
+    """
+    return tuple(f"{type(s).__name__}:{s.name}" for s in stages)
 
 
 def _fresh_tree(

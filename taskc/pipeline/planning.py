@@ -34,6 +34,7 @@ def _search(
     try:
         with interrupts.planning(core.preempt):
             if jobs > 1:
+                from taskc.core.task import PlanStatus
                 from taskc.pipeline.workers import attached_workers
 
                 core.init()
@@ -41,7 +42,7 @@ def _search(
                 finished = False
                 try:
                     status = core.plan(max_solutions, timeout)
-                    finished = status.value not in ("timed out", "preempted")
+                    finished = status not in (PlanStatus.TIMED_OUT, PlanStatus.PREEMPTED)
                 finally:
                     # Enough solutions: a guess in progress may finish (warm for the next
                     # plan); a timeout, Ctrl-C or an error ends busy workers at once.

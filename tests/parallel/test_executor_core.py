@@ -258,19 +258,28 @@ def test_a_worker_limits_blas_and_openmp_to_one_thread_and_the_scheduler_keeps_i
     assert [info["num_threads"] for info in threadpool_info()] == before
 
 
-def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
-    serial = _plan(_pick_place_like, 1)
+def _kept_after_a_plan(
+    recompile: Callable[[int], tuple[Task, None]], *, finish: bool
+) -> ProcessExecutor:
+    """An executor with workers kept from a plan of ``_pick_place_like`` (close it)."""
     first = _pick_place_like()
-    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: (_pick_place_like(), None))
+    executor = ProcessExecutor(first, None, 2, recompile=recompile)
     executor.start()
+    first.plan(max_solutions=2)
+    executor.detach(finish=finish)
+    assert first.executor is None
+    return executor
+
+
+def test_kept_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
+    serial = _plan(_pick_place_like, 1)
+    executor = _kept_after_a_plan(lambda seed: (_pick_place_like(), None), finish=True)
     try:
-        first.plan(max_solutions=2)
         awaited = executor.worker_pids[0]
-        executor.detach(finish=True)
-        assert first.executor is None
-        second = _pick_place_like()
         remote = executor.jobs_remote
-        executor.reattach(second)
+        second = _pick_place_like()
+        executor.prepare(second.seed)
+        executor.attach(second, None)
         assert second.executor is executor
         assert executor.worker_pids[0] == awaited
         assert len(executor.worker_pids) == 3
@@ -283,15 +292,12 @@ def test_reattached_workers_plan_a_fresh_tree_as_new_ones_would() -> None:
 
 def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged() -> None:
     serial = _plan(_pick_place_like, 1)
-    first = _pick_place_like()
-    executor = ProcessExecutor(first, None, 2, recompile=lambda seed: (_with_alternatives(), None))
-    executor.start()
+    executor = _kept_after_a_plan(lambda seed: (_with_alternatives(), None), finish=False)
     try:
-        first.plan(max_solutions=1)
-        executor.detach()
         kept = executor.worker_pids
         second = _pick_place_like()
-        executor.reattach(second)
+        executor.prepare(second.seed)
+        executor.attach(second, None)
         second.plan()
     finally:
         executor.close()
@@ -299,7 +305,7 @@ def test_a_worker_whose_own_tree_differs_is_retired_and_the_search_is_unchanged(
     assert _describe(second) == _describe(serial)
 
 
-def test_reattach_needs_a_recompile_function() -> None:
+def test_prepare_needs_a_recompile_function() -> None:
     executor = ProcessExecutor(_pick_place_like(), None, 2)
     with pytest.raises(ValueError, match="prepare needs the recompile function"):
-        executor.reattach(_pick_place_like())
+        executor.prepare(0)

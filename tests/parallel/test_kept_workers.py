@@ -64,10 +64,12 @@ def test_a_timeout_ends_the_busy_workers_and_the_next_plan_still_finds_the_solut
     serial = _costs(task.plan(2, seed=4, jobs=1))
     try:
         cut = task.plan(0, seed=4, timeout=0.3, jobs=2)
-        assert cut.status in ("timed out", "solved")
+        assert cut.status in ("timed out", "solved")  # solved: some found before the cut
         workers = task._workers
         assert workers is not None
-        assert all(not w.in_flight for w in workers._workers)  # nobody works on for it
+        # Guesses are always in flight mid-search: the busy workers were ended.
+        assert len(workers.worker_pids) < 3
+        assert all(not w.in_flight for w in workers._workers)
         result = task.plan(2, seed=4, jobs=2)
     finally:
         task.close()
