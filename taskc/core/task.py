@@ -55,6 +55,9 @@ class Task:
         seed: The task's seed.
         timeout: Default budget of ``plan`` (seconds), or None.
         planning_time: Seconds spent in the last ``plan`` call.
+        cut_short: Whether the last ``plan`` call stopped at its timeout or a
+            preempt rather than at ``max_solutions`` or the end of the search
+            (its status is SUCCESS either way once a solution exists).
         executor: Computes the jobs of parallel-safe stages (e.g. in worker
             processes, :mod:`taskc.parallel`); None computes every job here, in
             the scheduler's order.
@@ -78,6 +81,7 @@ class Task:
         if pruning is not None:
             self.pruning = pruning
         self.planning_time = 0.0
+        self.cut_short = False
         self.executor: Executor | None = None
         self._preempt = threading.Event()
         self._initialized = False
@@ -231,6 +235,7 @@ class Task:
                 executor.end()
             self._preempt.clear()
             self.planning_time = time.perf_counter() - t0
+            self.cut_short = outcome is not PlanStatus.FAILED
         return PlanStatus.SUCCESS if root.num_solutions > 0 else outcome
 
     def preempt(self) -> None:

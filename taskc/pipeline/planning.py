@@ -34,7 +34,6 @@ def _search(
     try:
         with interrupts.planning(core.preempt):
             if jobs > 1:
-                from taskc.core.task import PlanStatus
                 from taskc.pipeline.workers import attached_workers
 
                 core.init()
@@ -42,7 +41,7 @@ def _search(
                 finished = False
                 try:
                     status = core.plan(max_solutions, timeout)
-                    finished = status not in (PlanStatus.TIMED_OUT, PlanStatus.PREEMPTED)
+                    finished = not core.cut_short
                 finally:
                     # Enough solutions: a guess in progress may finish (warm for the next
                     # plan); a timeout, Ctrl-C or an error ends busy workers at once.

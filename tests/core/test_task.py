@@ -67,6 +67,18 @@ def test_timeout_budgets() -> None:
     assert max(counts) == 2
 
 
+def test_cut_short_tells_a_timeout_from_the_end_of_the_search() -> None:
+    t, _ = timed_task()
+    assert t.plan(3) is PlanStatus.SUCCESS
+    assert not t.cut_short  # stopped at max_solutions
+    t.reset()
+    assert t.plan(timeout=0.01) is PlanStatus.SUCCESS  # a solution before the cut...
+    assert t.cut_short  # ...but stopped by the timeout
+    done = Task(stages=[GeneratorMockup([0.0, 1.0]), ForwardMockup()])
+    assert done.plan() is PlanStatus.SUCCESS
+    assert not done.cut_short  # exhaustive, ran to the end
+
+
 def preempt_task() -> tuple[Task, GeneratorMockup, TimedForwardMockup, TimedForwardMockup]:
     gen = GeneratorMockup(PredefinedCosts.constant(0))
     f1, f2 = TimedForwardMockup(0.01), TimedForwardMockup(0.01)

@@ -63,8 +63,10 @@ def test_a_timeout_ends_the_busy_workers_and_the_next_plan_still_finds_the_solut
     task = taskc.load(_untimed_copy("pick_place.yaml", tmp_path))
     serial = _costs(task.plan(2, seed=4, jobs=1))
     try:
-        cut = task.plan(0, seed=4, timeout=0.3, jobs=2)
-        assert cut.status in ("timed out", "solved")  # solved: some found before the cut
+        # Exhaustive pick_place has thousands of solutions: 1 s always cuts it
+        # short, usually after some solutions ("solved", yet a timeout).
+        cut = task.plan(0, seed=4, timeout=1.0, jobs=2)
+        assert cut.status in ("timed out", "solved")
         workers = task._workers
         assert workers is not None
         # Guesses are always in flight mid-search: the busy workers were ended.
