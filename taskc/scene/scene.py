@@ -266,7 +266,7 @@ class PlanningScene:
         if binding is None:
             world = self._world
             placements = world.placements(self._objects, self._attached)
-            decisions = world.decide(self._attached, self._acm)
+            decisions = world.decide_through(self._attached, self._acm, self._info.default_acm)
             binding = self._binding = world.binding(placements, decisions)
         if self._world.bound is not binding:
             self._world.bind(binding)

@@ -134,6 +134,7 @@ class CollisionWorld:
         self.aabbs: list[Any] = [obj.getAABB() for obj in self.manager.getCollisionObjects()]
         """World AABB of every geometry (live views, updated by each broadphase check)."""
         self.bound: Binding | None = None
+        self._reference: tuple[AllowedCollisionMatrix, BoolArray] | None = None
         self._pool: Any = None
         self._pool_bound: Binding | None = None
 
@@ -204,6 +205,31 @@ class CollisionWorld:
                 a, a in self._robot_names, b, b in self._robot_names, attached, acm
             )
         return decisions
+
+    def decide_through(
+        self,
+        attached: Mapping[str, AttachedObject],
+        acm: AllowedCollisionMatrix,
+        reference: AllowedCollisionMatrix,
+    ) -> BoolArray:
+        """:meth:`decide` from scratch, by way of ``reference``'s decisions (kept).
+
+        With nothing attached and ``reference`` as the ACM, every name pair is
+        decided once per world; a scene whose ACM is close to ``reference``
+        (a robot's default ACM with a few edits) then decides only the pairs
+        of the names its edits and attachments touch.
+        """
+        kept = self._reference
+        if kept is None or kept[0] is not reference:
+            kept = self._reference = (reference, self.decide({}, reference))
+        names = set(attached)
+        for pair in acm.differing_pairs(reference):
+            names.update(pair)
+        ours, theirs = acm.defaults(), reference.defaults()
+        names.update(
+            n for n in ours.keys() | theirs.keys() if ours.get(n, False) != theirs.get(n, False)
+        )
+        return self.decide(attached, acm, kept[1], names)
 
     @staticmethod
     def _check(

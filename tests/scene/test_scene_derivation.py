@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scene_setup import at
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from scene_setup import BOXES, at
 
 from taskc.scene import AttachedObject, CollisionObject, PlanningScene, SceneError, Sphere
 
@@ -160,3 +162,41 @@ def test_incremental_pair_decisions_equal_a_fresh_scene(boxes_scene, panda):
             fresh._binding.placements, scene._binding.placements, strict=True
         ):
             assert (j1, f1) == (j2, f2) and p1.isApprox(p2)
+
+
+LINKS = ("panda_link0", "panda_link3", "panda_link5", "panda_hand", "panda_leftfinger")
+NAMES = (*LINKS, *BOXES)
+
+
+@settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    edits=st.lists(
+        st.tuples(
+            st.sampled_from(("allow", "forbid", "allow_all", "forbid_all", "attach")),
+            st.sampled_from(NAMES),
+            st.sampled_from(NAMES),
+        ),
+        max_size=6,
+    )
+)
+def test_a_fresh_scene_decides_every_pair_as_from_scratch(boxes_scene, edits) -> None:
+    scene = boxes_scene
+    for edit, first, second in edits:
+        if edit == "attach":
+            if first in BOXES and first in scene.objects:
+                scene = scene.attach(first, "panda_hand", touch_links=("panda_leftfinger",))
+        elif edit in ("allow", "forbid"):
+            if first != second:
+                scene = getattr(scene, edit)(first, second)
+        else:
+            scene = getattr(scene, edit)(first)
+    fresh = PlanningScene(
+        scene.robot, scene.q, scene.objects.values(), scene.attached.values(), scene.acm
+    )
+    world = fresh.world
+    # A fresh scene decides by way of the world's decisions for the robot's
+    # default ACM, a derived one from its parent's: both as if from scratch.
+    for one in (fresh, scene):
+        assert np.array_equal(one._bind().decisions, world.decide(one.attached, one.acm))
