@@ -17,6 +17,7 @@ be copied wholesale:
 from __future__ import annotations
 
 import copyreg
+import functools
 import io
 import pickle
 from collections.abc import Sequence
@@ -61,7 +62,9 @@ def _build(robot: RobotModel | None, parts: _Parts) -> PlanningScene:
     q, objects, attached, acm = parts
     if isinstance(acm, AcmChange):
         acm = acm.applied(robot_info(robot).default_acm)
-    return PlanningScene(robot, q, objects, attached, acm)
+    # The whole matrix, as sent: the constructor would merge it onto the robot's
+    # default and bring back default entries that allow_all or forbid_all dropped.
+    return PlanningScene(robot, q, objects, attached).with_acm(acm)
 
 
 @dataclass(frozen=True, slots=True)
@@ -88,8 +91,24 @@ class AcmChange:
         return cls({(a, b): acm.entry(a, b) for a, b in pairs}, dict(acm.defaults()))
 
     def applied(self, default: AllowedCollisionMatrix) -> AllowedCollisionMatrix:
-        """The matrix: ``default``'s entries with the changes, and the defaults."""
-        return default.changed(self.changed, self.defaults)
+        """The matrix: ``default``'s entries with the changes, and the defaults.
+
+        Equal changes give the same matrix object (the last 256 are kept), so
+        the worlds' pair decisions, kept by matrix, are found without hashing a
+        new matrix's hundreds of entries for every scene.
+        """
+        return _applied(
+            default, tuple(sorted(self.changed.items())), tuple(sorted(self.defaults.items()))
+        )
+
+
+@functools.lru_cache(maxsize=256)
+def _applied(
+    default: AllowedCollisionMatrix,
+    changed: tuple[tuple[tuple[str, str], bool | None], ...],
+    defaults: tuple[tuple[str, bool], ...],
+) -> AllowedCollisionMatrix:
+    return default.changed(dict(changed), dict(defaults))
 
 
 def _proxy(mapping: dict[Any, Any]) -> MappingProxyType[Any, Any]:

@@ -30,6 +30,9 @@ GeometryKey = tuple[tuple[str, Shape], ...]
 #: tree pool 8.3 µs.
 NAIVE_BROADPHASE_UP_TO = 64
 
+#: Pair decisions a world keeps, by ACM and attachments (see ``decide_through``).
+DECISIONS_KEPT = 64
+
 
 class RobotLike(Protocol):
     """What the scene needs of a robot (``taskc.robot.RobotModel`` provides it)."""
@@ -135,6 +138,9 @@ class CollisionWorld:
         """World AABB of every geometry (live views, updated by each broadphase check)."""
         self.bound: Binding | None = None
         self._reference: tuple[AllowedCollisionMatrix, BoolArray] | None = None
+        self._decided: OrderedDict[
+            tuple[AllowedCollisionMatrix, tuple[tuple[str, frozenset[str]], ...]], BoolArray
+        ] = OrderedDict()
         self._pool: Any = None
         self._pool_bound: Binding | None = None
 
@@ -212,13 +218,22 @@ class CollisionWorld:
         acm: AllowedCollisionMatrix,
         reference: AllowedCollisionMatrix,
     ) -> BoolArray:
-        """:meth:`decide` from scratch, by way of ``reference``'s decisions (kept).
+        """:meth:`decide` from scratch, by way of earlier answers of this world (kept).
 
-        With nothing attached and ``reference`` as the ACM, every name pair is
-        decided once per world; a scene whose ACM is close to ``reference``
-        (a robot's default ACM with a few edits) then decides only the pairs
-        of the names its edits and attachments touch.
+        Decisions depend only on the ACM and on which objects are attached with
+        which touch links, so scenes that differ in poses alone (each grasp of
+        an object, say) share them. Otherwise, with nothing attached and
+        ``reference`` as the ACM, every name pair is decided once per world; a
+        scene whose ACM is close to ``reference`` (a robot's default ACM with a
+        few edits) then decides only the pairs of the names its edits and
+        attachments touch.
         """
+        held = tuple(sorted((name, a.touch_links) for name, a in attached.items()))
+        key = (acm, held)
+        known = self._decided.get(key)
+        if known is not None:
+            self._decided.move_to_end(key)
+            return known
         kept = self._reference
         if kept is None or kept[0] is not reference:
             kept = self._reference = (reference, self.decide({}, reference))
@@ -229,7 +244,12 @@ class CollisionWorld:
         names.update(
             n for n in ours.keys() | theirs.keys() if ours.get(n, False) != theirs.get(n, False)
         )
-        return self.decide(attached, acm, kept[1], names)
+        decisions = self.decide(attached, acm, kept[1], names)
+        decisions.setflags(write=False)
+        self._decided[key] = decisions
+        while len(self._decided) > DECISIONS_KEPT:
+            self._decided.popitem(last=False)
+        return decisions
 
     @staticmethod
     def _check(

@@ -37,7 +37,11 @@ def padded_scene(
         CollisionObject(o.name, _grown(o.shape, padding), o.pose, o.subframes)
         for o in scene.objects.values()
     ]
-    padded = PlanningScene(scene.robot, scene.q, objects, scene.attached.values(), scene.acm)
+    # The whole ACM as it is (the constructor would merge it onto the robot's default
+    # and bring back entries that allow_all or forbid_all dropped).
+    padded = PlanningScene(scene.robot, scene.q, objects, scene.attached.values()).with_acm(
+        scene.acm
+    )
     if moving_links is None:
         return padded
     moving = set(moving_links)
