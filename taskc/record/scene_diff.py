@@ -43,6 +43,8 @@ def object_changes(before: PlanningScene, after: PlanningScene) -> list[SceneCha
         The operations, each one :class:`SceneChange`.
     """
     edits = _Edits()
+    if before.objects is after.objects and before.attached is after.attached:
+        return []  # one scene derived from the other by a motion: the same objects
     for name in sorted({*before.objects, *before.attached, *after.objects, *after.attached}):
         _diff_object(before, after, name, edits)
     return edits.ordered()
@@ -74,6 +76,8 @@ def _diff_object(before: PlanningScene, after: PlanningScene, name: str, edits: 
         return
     current = before.objects.get(name)
     target = after.objects.get(name)
+    if current is target and old_held is None and new_held is None:
+        return  # the same world object (or none) in both
     if new_held is not None:
         target = new_held.object.with_pose(after.frame_pose(name))
     if old_held is not None:
