@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Mapping, Sequence
 from typing import Annotated, Any, Literal, Self
 
@@ -17,6 +18,7 @@ from pydantic import (
     Strict,
     StringConstraints,
     Tag,
+    TypeAdapter,
     model_validator,
 )
 from pydantic_core import PydanticCustomError
@@ -209,6 +211,12 @@ class PathConstraintRecords(FileModel):
         return self
 
 
+@functools.cache
+def _points() -> TypeAdapter[list[TrajectoryPoint]]:
+    """Validates a list of waypoints at once."""
+    return TypeAdapter(list[TrajectoryPoint])
+
+
 class TrajectorySegment(FileModel):
     """A motion of some joints: the sub-trajectory of one stage."""
 
@@ -263,16 +271,18 @@ class TrajectorySegment(FileModel):
         a = None if accelerations is None else np.asarray(accelerations, dtype=float)
         a = None if a is None else a.reshape(q.shape)
         none = [None] * len(t)
-        points = [
-            TrajectoryPoint(t=ti, positions=qi, velocities=vi, accelerations=ai)
-            for ti, qi, vi, ai in zip(
-                t.tolist(),
-                q.tolist(),
-                none if v is None else v.tolist(),
-                none if a is None else a.tolist(),
-                strict=True,
-            )
-        ]
+        points = _points().validate_python(  # in one call: half the time of one per point
+            [
+                {"t": ti, "positions": qi, "velocities": vi, "accelerations": ai}
+                for ti, qi, vi, ai in zip(
+                    t.tolist(),
+                    q.tolist(),
+                    none if v is None else v.tolist(),
+                    none if a is None else a.tolist(),
+                    strict=True,
+                )
+            ]
+        )
         return cls(
             stage=stage,
             cost=float(cost),
