@@ -103,8 +103,8 @@ def test_a_scene_whose_acm_dropped_default_entries_arrives_checking_those_pairs(
     else:
         sent = Sent()
         state = InterfaceState(scene, {})  # a new state of the job's, not one of its inputs
-        sent.sends.append((None, state, state, True, True))  # type: ignore[arg-type]
-        back = load_reply(dump_reply(sent, (), None), (), None, robot)  # type: ignore[arg-type]
+        sent.sends.append((None, state, state, True, True))  # no solution needed to pickle
+        back = load_reply(dump_reply(sent, (), None), (), None, robot)
         received = back.sends[0][1].scene
     assert received.acm == scene.acm
     assert not received.is_valid()
