@@ -76,19 +76,22 @@ class AcmChange:
     worker received (``bimanual_pick``: 1.8 of 1.9 MB a plan).
 
     Attributes:
-        changed: ``(a, b) -> allowed``, or None for an entry of the default the
-            matrix does not have.
-        defaults: The matrix's per-name defaults.
+        changed: ``((a, b), allowed)`` sorted by pair; allowed None for an entry of
+            the default the matrix does not have.
+        defaults: The matrix's per-name defaults, ``(name, allowed)`` sorted.
     """
 
-    changed: dict[tuple[str, str], bool | None]
-    defaults: dict[str, bool]
+    changed: tuple[tuple[tuple[str, str], bool | None], ...]
+    defaults: tuple[tuple[str, bool], ...]
 
     @classmethod
     def of(cls, acm: AllowedCollisionMatrix, default: AllowedCollisionMatrix) -> AcmChange:
         """The difference of ``acm`` from ``default``."""
         pairs = sorted(acm.differing_pairs(default))
-        return cls({(a, b): acm.entry(a, b) for a, b in pairs}, dict(acm.defaults()))
+        return cls(
+            tuple(((a, b), acm.entry(a, b)) for a, b in pairs),
+            tuple(sorted(acm.defaults().items())),
+        )
 
     def applied(self, default: AllowedCollisionMatrix) -> AllowedCollisionMatrix:
         """The matrix: ``default``'s entries with the changes, and the defaults.
@@ -97,18 +100,12 @@ class AcmChange:
         the worlds' pair decisions, kept by matrix, are found without hashing a
         new matrix's hundreds of entries for every scene.
         """
-        return _applied(
-            default, tuple(sorted(self.changed.items())), tuple(sorted(self.defaults.items()))
-        )
+        return _applied(default, self)
 
 
 @functools.lru_cache(maxsize=256)
-def _applied(
-    default: AllowedCollisionMatrix,
-    changed: tuple[tuple[tuple[str, str], bool | None], ...],
-    defaults: tuple[tuple[str, bool], ...],
-) -> AllowedCollisionMatrix:
-    return default.changed(dict(changed), dict(defaults))
+def _applied(default: AllowedCollisionMatrix, change: AcmChange) -> AllowedCollisionMatrix:
+    return default.changed(dict(change.changed), dict(change.defaults))
 
 
 def _proxy(mapping: dict[Any, Any]) -> MappingProxyType[Any, Any]:
