@@ -78,8 +78,11 @@ class Sent:
 class Executor(Protocol):
     """Runs a parallel-safe stage's jobs, possibly ahead of time in other processes."""
 
-    def begin(self, deadline: float | None) -> None:
-        """A planning run starts; ``deadline`` is a ``time.perf_counter`` value or None."""
+    def begin(self, deadline: float | None, max_solutions: int) -> None:
+        """A planning run starts; ``deadline`` is a ``time.perf_counter`` value or None.
+
+        The run ends once the task has ``max_solutions`` solutions (0: exhaustive).
+        """
 
     def prefetch(self) -> None:
         """Hand upcoming jobs to idle workers (called between scheduler iterations)."""

@@ -207,7 +207,7 @@ class Task:
         outcome = PlanStatus.FAILED
         executor = self.executor
         if executor is not None:
-            executor.begin(None if timeout is None else t0 + timeout)
+            executor.begin(None if timeout is None else t0 + timeout, max_solutions)
         try:
             while root.can_compute() and (max_solutions <= 0 or root.num_solutions < max_solutions):
                 if self._preempt.is_set():

@@ -165,6 +165,7 @@ class ProcessExecutor:
         self._safe: list[Stage] = []
         self._handed_out: Counter[int] = Counter()  # pending jobs per stage (by id)
         self._deadline: float | None = None
+        self._enough = 0  # the solutions that end the current run (0: exhaustive)
 
     # --------------------------------------------------------------- lifecycle
     def __enter__(self) -> ProcessExecutor:
@@ -323,18 +324,29 @@ class ProcessExecutor:
         self._consumed.clear()
 
     @property
+    def jobs_outstanding(self) -> int:
+        """Jobs handed to workers (or computed by them) that the search has not used yet."""
+        return len(self._pending)
+
+    @property
     def worker_pids(self) -> list[int]:
         """Process ids of the live workers (the one for awaited jobs first)."""
         return [w.process.pid for w in self._workers if w.alive and w.process.pid is not None]
 
     # ---------------------------------------------------------- Executor protocol
-    def begin(self, deadline: float | None) -> None:
-        """A planning run starts with this deadline (``time.perf_counter`` value) or none."""
+    def begin(self, deadline: float | None, max_solutions: int) -> None:
+        """A planning run starts with this deadline (``time.perf_counter`` value) or none.
+
+        Once the task has ``max_solutions`` solutions (0: exhaustive), the run is
+        over after the scheduler's current step, so nothing more is guessed.
+        """
         self._deadline = deadline
+        self._enough = max_solutions
 
     def end(self) -> None:
         """The planning run is over; workers keep their results for a resumed run."""
         self._deadline = None
+        self._enough = 0
 
     def prefetch(self) -> None:
         """Hand the best upcoming jobs to idle workers."""
@@ -447,6 +459,8 @@ class ProcessExecutor:
             if not self._submit(worker, pending, key):
                 return  # too large to queue: it waits for an idle worker
             self._urgent.pop(0)
+        if self._enough and self.task is not None and self.task.num_solutions >= self._enough:
+            return  # the run ends with the scheduler's current step: a guess would go unused
         worker = self._least_busy()
         if worker is None:
             return

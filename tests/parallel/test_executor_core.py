@@ -191,6 +191,39 @@ def test_a_killed_worker_loses_nothing() -> None:
     assert _describe(task) == _describe(serial)
 
 
+def _outstanding_after_prefetching(
+    executor: ProcessExecutor, seconds: float, more_than: int
+) -> int:
+    """``jobs_outstanding`` once it exceeds ``more_than``, or after ``seconds`` of prefetching."""
+    deadline = time.monotonic() + seconds
+    while executor.jobs_outstanding <= more_than and time.monotonic() < deadline:
+        executor.prefetch()  # collects the replies there are, then hands out jobs to free workers
+        time.sleep(0.01)
+    return executor.jobs_outstanding
+
+
+class Burst(Numbers):
+    """Spawns all of ``0..n-1`` in its one compute."""
+
+    def compute(self) -> None:
+        while self.i < self.n:
+            super().compute()
+
+
+def test_nothing_is_guessed_once_the_run_has_its_solutions() -> None:
+    fw = Direction.FORWARD
+    task = Task("t", [Burst("start", 30), PureStep("a", 1, fw), PureStep("b", 2, fw)])
+    with ProcessExecutor(task, None, 2) as executor:
+        task.plan(max_solutions=1)
+        found = task.num_solutions  # the last step may have found more than one
+        left = executor.jobs_outstanding  # kept for a resumed run
+        executor.begin(None, found)  # a run that wants no more solutions than there are
+        assert _outstanding_after_prefetching(executor, 0.5, left) == left
+        executor.begin(None, found + 1)  # one solution short: guessing goes on
+        assert _outstanding_after_prefetching(executor, 30, left) > left
+        executor.end()
+
+
 def test_close_ends_the_workers_and_detaches() -> None:
     task = _pick_place_like()
     executor = ProcessExecutor(task, None, 2)
