@@ -229,6 +229,7 @@ def _descend(
 ) -> bool:
     """One LM attempt from ``q`` (updated in place); True when it reached the target."""
     position_tol, rotation_tol = tolerances
+    position_sq, rotation_sq = position_tol * position_tol, rotation_tol * rotation_tol
     best = np.inf
     stalled = 0
     for iteration in range(_MAX_ITERATIONS):
@@ -236,10 +237,8 @@ def _descend(
         pose = pin.updateFramePlacement(model, data, fid)
         delta = pose.actInv(target) if offset_inv is None else offset_inv * pose.actInv(target)
         error = pin.log6(delta).vector
-        if (
-            np.linalg.norm(delta.translation) < position_tol
-            and np.linalg.norm(error[3:]) < rotation_tol
-        ):
+        offset, turn = delta.translation, error[3:]
+        if offset @ offset < position_sq and turn @ turn < rotation_sq:  # norms, unrooted
             return True
         squared = error @ error
         if squared < 0.9 * best:
