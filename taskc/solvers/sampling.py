@@ -25,8 +25,8 @@ rad and below projection finds paths where rejection finds none.
 is checked against the constraints.
 
 A path that fails the dense re-check (a collision between the planner's
-checked states) is not accepted: planning is repeated with the next seed and
-half the resolution while time remains.
+checked states) is not accepted: planning is repeated with the next seed, half
+the resolution and half the shortcut step while time remains.
 """
 
 from __future__ import annotations
@@ -90,7 +90,8 @@ PROJECTION_BELOW = 0.15
 #: every goal are still collision-free is planned with (none: no padding).
 PADDING_STEPS = (1.0, 0.4, 0.2)
 
-#: Attempts after a path failed the dense re-check, each at half the resolution.
+#: Attempts after a path failed the dense re-check, each at half the resolution and
+#: half the shortcut step.
 MAX_REPLANS = 3
 
 
@@ -127,7 +128,11 @@ class OmplSettings(PlannerSettings):
             or ``"ompl"`` (OMPL's ``PathSimplifier``).
         shortcut_link_step: Largest robot-point motion (m) between the states
             a candidate shortcut is checked at; coarser than ``max_link_step``
-            because the dense re-check follows (a miss means a re-plan).
+            because the dense re-check follows (a miss means a re-plan, with
+            half this step). At 0.08 instead of 0.04 a Panda request around a
+            box costs 1.2 ms (9 %) less, its paths are no longer, and neither
+            those 100 requests nor the example tasks (3 seeds, 10 solutions
+            each) had one more re-plan (docs/performance.md, 2026-12-22).
         shortcut_attempts: Random shortcut attempts of the ``"taskc"`` simplifier.
         padding: World objects are inflated by this much (m) while planning
             (:mod:`taskc.solvers.padding`); by less (:data:`PADDING_STEPS`),
@@ -146,7 +151,7 @@ class OmplSettings(PlannerSettings):
     ik_timeout_s: float = 0.5
     constraint_method: ConstraintMethod = "auto"
     simplifier: Simplifier = "taskc"
-    shortcut_link_step: float = 0.04
+    shortcut_link_step: float = 0.08
     shortcut_attempts: int = 25
     padding: float = 0.005
 
@@ -310,6 +315,7 @@ class OmplSolver(Solver):
         best: SolverResult | None = None
         last_failure = ""
         resolution = s.resolution
+        shortcut_step = s.shortcut_link_step
         attempt = 0
         replans = 0
         while attempt < s.num_planning_attempts:
@@ -345,7 +351,7 @@ class OmplSolver(Solver):
                     path,
                     batch,
                     weights,
-                    s.shortcut_link_step,
+                    shortcut_step,
                     np.random.default_rng(seed),
                     attempts=s.shortcut_attempts,
                     time_budget_s=s.simplify_timeout_s,
@@ -358,6 +364,7 @@ class OmplSolver(Solver):
                 if replans < MAX_REPLANS and time.perf_counter() < deadline:
                     replans += 1
                     resolution *= 0.5
+                    shortcut_step *= 0.5
                     continue
                 attempt += 1
                 continue

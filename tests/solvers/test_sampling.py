@@ -207,3 +207,20 @@ def test_a_thin_plate_the_coarse_motion_checks_step_over_is_still_avoided():
         result = coarse.plan(scene.with_state(a), b, GROUP, 5.0, rng=seed)
         assert result.success, result.comment
         assert independent_recheck(scene, result.full_positions()) is None
+
+
+def test_a_shortcut_that_steps_over_a_thin_plate_is_replanned_with_a_finer_step():
+    """Each re-plan after a failed dense re-check halves the shortcut step too."""
+    robot = panda()
+    pose = pin.SE3(
+        pin.utils.rotate("z", 0.15), np.array([0.3 * np.cos(0.15), 0.3 * np.sin(0.15), 0.45])
+    )
+    plate = CollisionObject("plate", Box((0.15, 0.005, 0.3)), pose)
+    scene = PlanningScene(robot, robot.state("ready"), [plate])
+    a = robot.state({"panda_joint1": -0.3}, base=robot.state("ready"))
+    b = robot.state({"panda_joint1": 0.9}, base=robot.state("ready"))
+    coarse = OmplSolver(OmplSettings(shortcut_link_step=1.0, padding=0.0))  # 200 plates thick
+    for seed in range(6):
+        result = coarse.plan(scene.with_state(a), b, GROUP, 5.0, rng=seed)
+        assert result.success, result.comment
+        assert independent_recheck(scene, result.full_positions()) is None
