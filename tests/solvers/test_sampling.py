@@ -191,16 +191,22 @@ def test_projection_method_keeps_the_cone_too():
     assert max(bound.angle(q) for q in result.trajectory.positions) <= 0.1
 
 
-def test_a_thin_plate_the_coarse_motion_checks_step_over_is_still_avoided():
-    """The planner's own edge checks are coarse; the dense re-check (and re-planning) is not."""
+def _thin_plate(angle: float) -> tuple[PlanningScene, np.ndarray, np.ndarray]:
+    """A 5 mm plate at ``angle`` about the base, and two arm states either side of it."""
     robot = panda()
-    pose = pin.SE3(
-        pin.utils.rotate("z", 0.3), np.array([0.3 * np.cos(0.3), 0.3 * np.sin(0.3), 0.45])
+    where = np.array([0.3 * np.cos(angle), 0.3 * np.sin(angle), 0.45])
+    plate = CollisionObject(
+        "plate", Box((0.15, 0.005, 0.3)), pin.SE3(pin.utils.rotate("z", angle), where)
     )
-    plate = CollisionObject("plate", Box((0.15, 0.005, 0.3)), pose)
     scene = PlanningScene(robot, robot.state("ready"), [plate])
     a = robot.state({"panda_joint1": -0.3}, base=robot.state("ready"))
     b = robot.state({"panda_joint1": 0.9}, base=robot.state("ready"))
+    return scene, a, b
+
+
+def test_a_thin_plate_the_coarse_motion_checks_step_over_is_still_avoided():
+    """The planner's own edge checks are coarse; the dense re-check (and re-planning) is not."""
+    scene, a, b = _thin_plate(0.3)
     assert independent_recheck(scene, np.vstack([a, b]), step=0.01) is not None
     coarse = OmplSolver(OmplSettings(resolution=0.05, simplify=False, padding=0.0))
     for seed in range(3):
@@ -211,14 +217,7 @@ def test_a_thin_plate_the_coarse_motion_checks_step_over_is_still_avoided():
 
 def test_a_shortcut_that_steps_over_a_thin_plate_is_replanned_with_a_finer_step():
     """Each re-plan after a failed dense re-check halves the shortcut step too."""
-    robot = panda()
-    pose = pin.SE3(
-        pin.utils.rotate("z", 0.15), np.array([0.3 * np.cos(0.15), 0.3 * np.sin(0.15), 0.45])
-    )
-    plate = CollisionObject("plate", Box((0.15, 0.005, 0.3)), pose)
-    scene = PlanningScene(robot, robot.state("ready"), [plate])
-    a = robot.state({"panda_joint1": -0.3}, base=robot.state("ready"))
-    b = robot.state({"panda_joint1": 0.9}, base=robot.state("ready"))
+    scene, a, b = _thin_plate(0.15)
     coarse = OmplSolver(OmplSettings(shortcut_link_step=1.0, padding=0.0))  # 200 plates thick
     for seed in range(6):
         result = coarse.plan(scene.with_state(a), b, GROUP, 5.0, rng=seed)
